@@ -1,0 +1,25 @@
+#pragma once
+/// @file
+/// Generates modelDescription.xml from a component's variable table.
+
+#include <string>
+#include <string_view>
+
+#include "telecosim/fmu/model_info.hpp"
+
+namespace telecosim::fmu {
+
+/// The FMI 2.0 Co-Simulation modelDescription.xml of `definition`, with
+/// `guid` as its guid attribute: CoSimulation capabilities, UnitDefinitions
+/// (with SI base-unit exponents for the units telecosim uses), LogCategories,
+/// DefaultExperiment, ModelVariables in table order and ModelStructure
+/// (Outputs; InitialUnknowns = outputs with initial approx/calculated and
+/// calculated parameters, by the standard's rule in section 2.2.8).
+/// Deterministic: the same definition gives the same bytes.
+[[nodiscard]] std::string write_model_description(const ModelDefinition& definition,
+                                                  std::string_view guid);
+
+/// Shortest text that reads back as exactly `value` (std::to_chars).
+[[nodiscard]] std::string format_real(double value);
+
+}  // namespace telecosim::fmu

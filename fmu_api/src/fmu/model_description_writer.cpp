@@ -1,0 +1,206 @@
+#include "telecosim/fmu/model_description_writer.hpp"
+
+#include <array>
+#include <charconv>
+#include <pugixml.hpp>
+#include <set>
+#include <sstream>
+#include <system_error>
+
+namespace telecosim::fmu {
+namespace {
+
+/// SI base-unit exponents of a unit, in the order of the BaseUnit element's
+/// attributes kg, m, s, A, K, mol, cd, rad.
+struct BaseUnitExponents {
+  std::string_view name;
+  std::array<int, 8> exponents;
+};
+
+constexpr std::array<std::string_view, 8> kBaseUnitAttributes{"kg", "m",   "s",  "A",
+                                                              "K",  "mol", "cd", "rad"};
+
+constexpr std::array kKnownUnits{
+    BaseUnitExponents{"1", {0, 0, 0, 0, 0, 0, 0, 0}},
+    BaseUnitExponents{"kg", {1, 0, 0, 0, 0, 0, 0, 0}},
+    BaseUnitExponents{"m", {0, 1, 0, 0, 0, 0, 0, 0}},
+    BaseUnitExponents{"s", {0, 0, 1, 0, 0, 0, 0, 0}},
+    BaseUnitExponents{"rad", {0, 0, 0, 0, 0, 0, 0, 1}},
+    BaseUnitExponents{"m/s", {0, 1, -1, 0, 0, 0, 0, 0}},
+    BaseUnitExponents{"rad/s", {0, 0, -1, 0, 0, 0, 0, 1}},
+    BaseUnitExponents{"m/s2", {0, 1, -2, 0, 0, 0, 0, 0}},
+    BaseUnitExponents{"rad/s2", {0, 0, -2, 0, 0, 0, 0, 1}},
+    BaseUnitExponents{"N", {1, 1, -2, 0, 0, 0, 0, 0}},
+    BaseUnitExponents{"N.m", {1, 2, -2, 0, 0, 0, 0, 0}},
+    BaseUnitExponents{"kg.m2", {1, 2, 0, 0, 0, 0, 0, 0}},
+    BaseUnitExponents{"N/m", {1, 0, -2, 0, 0, 0, 0, 0}},
+    BaseUnitExponents{"N.s/m", {1, 0, -1, 0, 0, 0, 0, 0}},
+    BaseUnitExponents{"Pa", {1, -1, -2, 0, 0, 0, 0, 0}},
+    BaseUnitExponents{"W", {1, 2, -3, 0, 0, 0, 0, 0}},
+    BaseUnitExponents{"Hz", {0, 0, -1, 0, 0, 0, 0, 0}},
+    BaseUnitExponents{"1/s", {0, 0, -1, 0, 0, 0, 0, 0}},
+};
+
+void add_bool(pugi::xml_node node, const char* name, bool value) {
+  node.append_attribute(name) = value ? "true" : "false";
+}
+
+void add_real(pugi::xml_node node, const char* name, double value) {
+  node.append_attribute(name) = format_real(value).c_str();
+}
+
+void add_start(pugi::xml_node element, const Variable& v) {
+  if (const auto* d = std::get_if<double>(&v.start)) add_real(element, "start", *d);
+  if (const auto* i = std::get_if<int>(&v.start)) element.append_attribute("start") = *i;
+  if (const auto* b = std::get_if<bool>(&v.start)) add_bool(element, "start", *b);
+  if (const auto* s = std::get_if<std::string>(&v.start)) {
+    element.append_attribute("start") = s->c_str();
+  }
+}
+
+void add_range(pugi::xml_node element, const Variable& v) {
+  const bool integer = v.type == VariableType::kInteger;
+  auto put = [&](const char* name, double value) {
+    if (integer) {
+      element.append_attribute(name) = static_cast<long long>(value);
+    } else {
+      add_real(element, name, value);
+    }
+  };
+  if (v.min) put("min", *v.min);
+  if (v.max) put("max", *v.max);
+}
+
+void add_unit_definitions(pugi::xml_node root, const ModelDefinition& definition) {
+  std::set<std::string> units;
+  for (const Variable& v : definition.variables) {
+    if (v.type == VariableType::kReal && !v.unit.empty()) units.insert(v.unit);
+  }
+  if (units.empty()) return;
+  pugi::xml_node defs = root.append_child("UnitDefinitions");
+  for (const std::string& unit : units) {
+    pugi::xml_node node = defs.append_child("Unit");
+    node.append_attribute("name") = unit.c_str();
+    for (const BaseUnitExponents& known : kKnownUnits) {
+      if (known.name != unit) continue;
+      pugi::xml_node base = node.append_child("BaseUnit");
+      for (std::size_t i = 0; i < kBaseUnitAttributes.size(); ++i) {
+        if (known.exponents[i] != 0) {
+          base.append_attribute(std::string(kBaseUnitAttributes[i]).c_str()) =
+              known.exponents[i];
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
+std::string format_real(double value) {
+  std::array<char, 32> buffer{};
+  const auto [end, ec] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+  if (ec != std::errc{}) return "nan";
+  return std::string(buffer.data(), end);
+}
+
+std::string write_model_description(const ModelDefinition& d, std::string_view guid) {
+  pugi::xml_document doc;
+  pugi::xml_node decl = doc.append_child(pugi::node_declaration);
+  decl.append_attribute("version") = "1.0";
+  decl.append_attribute("encoding") = "UTF-8";
+
+  pugi::xml_node root = doc.append_child("fmiModelDescription");
+  root.append_attribute("fmiVersion") = "2.0";
+  root.append_attribute("modelName") = d.model_name.c_str();
+  root.append_attribute("guid") = std::string(guid).c_str();
+  if (!d.description.empty()) root.append_attribute("description") = d.description.c_str();
+  if (!d.author.empty()) root.append_attribute("author") = d.author.c_str();
+  if (!d.version.empty()) root.append_attribute("version") = d.version.c_str();
+  root.append_attribute("generationTool") = "telecosim fmu_api";
+  root.append_attribute("variableNamingConvention") = "structured";
+  root.append_attribute("numberOfEventIndicators") = 0;
+
+  pugi::xml_node cs = root.append_child("CoSimulation");
+  const CoSimulationCapabilities& c = d.capabilities;
+  cs.append_attribute("modelIdentifier") = d.model_identifier.c_str();
+  add_bool(cs, "needsExecutionTool", c.needs_execution_tool);
+  add_bool(cs, "canHandleVariableCommunicationStepSize",
+           c.can_handle_variable_communication_step_size);
+  add_bool(cs, "canInterpolateInputs", false);
+  cs.append_attribute("maxOutputDerivativeOrder") = 0;
+  add_bool(cs, "canRunAsynchronuously", false);  // the standard's spelling
+  add_bool(cs, "canBeInstantiatedOnlyOncePerProcess",
+           c.can_be_instantiated_only_once_per_process);
+  // Instances are C++ objects; the importer's allocator callbacks are not used.
+  add_bool(cs, "canNotUseMemoryManagementFunctions", true);
+  add_bool(cs, "canGetAndSetFMUstate", c.can_get_and_set_fmu_state);
+  add_bool(cs, "canSerializeFMUstate", c.can_serialize_fmu_state);
+  add_bool(cs, "providesDirectionalDerivative", false);
+
+  add_unit_definitions(root, d);
+
+  pugi::xml_node categories = root.append_child("LogCategories");
+  for (const std::string& name : ModelInfo::log_categories()) {
+    categories.append_child("Category").append_attribute("name") = name.c_str();
+  }
+
+  const DefaultExperiment& e = d.default_experiment;
+  if (e.start_time_s || e.stop_time_s || e.tolerance || e.step_size_s) {
+    pugi::xml_node ex = root.append_child("DefaultExperiment");
+    if (e.start_time_s) add_real(ex, "startTime", *e.start_time_s);
+    if (e.stop_time_s) add_real(ex, "stopTime", *e.stop_time_s);
+    if (e.tolerance) add_real(ex, "tolerance", *e.tolerance);
+    if (e.step_size_s) add_real(ex, "stepSize", *e.step_size_s);
+  }
+
+  pugi::xml_node vars = root.append_child("ModelVariables");
+  std::vector<std::size_t> outputs;
+  std::vector<std::size_t> initial_unknowns;
+  for (std::size_t i = 0; i < d.variables.size(); ++i) {
+    const Variable& v = d.variables[i];
+    vars.append_child(pugi::node_comment).set_value((" index " + std::to_string(i + 1) + " ").c_str());
+    pugi::xml_node sv = vars.append_child("ScalarVariable");
+    sv.append_attribute("name") = v.name.c_str();
+    sv.append_attribute("valueReference") = v.value_reference;
+    if (!v.description.empty()) sv.append_attribute("description") = v.description.c_str();
+    sv.append_attribute("causality") = std::string(to_string(v.causality)).c_str();
+    sv.append_attribute("variability") = std::string(to_string(v.variability)).c_str();
+    const std::optional<Initial> initial = v.effective_initial();
+    if (initial) sv.append_attribute("initial") = std::string(to_string(*initial)).c_str();
+    pugi::xml_node element = sv.append_child(std::string(to_string(v.type)).c_str());
+    add_start(element, v);
+    if (v.type == VariableType::kReal && !v.unit.empty()) {
+      element.append_attribute("unit") = v.unit.c_str();
+    }
+    if (v.type == VariableType::kReal || v.type == VariableType::kInteger) add_range(element, v);
+
+    if (v.causality == Causality::kOutput) outputs.push_back(i + 1);
+    const bool calculated_output =
+        v.causality == Causality::kOutput && initial && *initial != Initial::kExact;
+    if (calculated_output || v.causality == Causality::kCalculatedParameter) {
+      initial_unknowns.push_back(i + 1);
+    }
+  }
+
+  // An omitted `dependencies` attribute means "depends on every known", the
+  // conservative statement for a component whose dependencies are not traced.
+  pugi::xml_node structure = root.append_child("ModelStructure");
+  if (!outputs.empty()) {
+    pugi::xml_node node = structure.append_child("Outputs");
+    for (std::size_t index : outputs) {
+      node.append_child("Unknown").append_attribute("index") = index;
+    }
+  }
+  if (!initial_unknowns.empty()) {
+    pugi::xml_node node = structure.append_child("InitialUnknowns");
+    for (std::size_t index : initial_unknowns) {
+      node.append_child("Unknown").append_attribute("index") = index;
+    }
+  }
+
+  std::ostringstream out;
+  doc.save(out, "  ", pugi::format_default, pugi::encoding_utf8);
+  return out.str();
+}
+
+}  // namespace telecosim::fmu

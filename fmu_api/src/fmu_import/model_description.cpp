@@ -1,0 +1,281 @@
+#include "telecosim/fmu_import/model_description.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <pugixml.hpp>
+#include <set>
+#include <sstream>
+
+#include "telecosim/fmu_import/error.hpp"
+
+namespace telecosim::fmu_import {
+namespace {
+
+/// Maps pugixml's byte offsets to 1-based line numbers.
+class LineIndex {
+ public:
+  explicit LineIndex(std::string_view text) {
+    for (std::size_t i = 0; i < text.size(); ++i) {
+      if (text[i] == '\n') newlines_.push_back(static_cast<std::ptrdiff_t>(i));
+    }
+  }
+  [[nodiscard]] std::size_t line_of(std::ptrdiff_t offset) const {
+    return static_cast<std::size_t>(std::lower_bound(newlines_.begin(), newlines_.end(), offset) -
+                                    newlines_.begin()) +
+           1;
+  }
+
+ private:
+  std::vector<std::ptrdiff_t> newlines_;
+};
+
+class Parser {
+ public:
+  Parser(std::string_view xml, std::string source) : lines_(xml), source_(std::move(source)) {}
+
+  [[noreturn]] void fail(pugi::xml_node node, const std::string& what) const {
+    throw FmuError(source_ + ":" + std::to_string(lines_.line_of(node.offset_debug())) + ": " +
+                   what);
+  }
+
+  std::string required(pugi::xml_node node, const char* name) const {
+    pugi::xml_attribute a = node.attribute(name);
+    if (!a) fail(node, std::string("<") + node.name() + "> lacks the attribute '" + name + "'");
+    return a.value();
+  }
+
+  bool boolean(pugi::xml_node node, const char* name, bool fallback) const {
+    pugi::xml_attribute a = node.attribute(name);
+    if (!a) return fallback;
+    const std::string_view v = a.value();
+    if (v == "true" || v == "1") return true;
+    if (v == "false" || v == "0") return false;
+    fail(node, std::string("attribute '") + name + "' must be true or false, not '" +
+                   std::string(v) + "'");
+  }
+
+  std::optional<double> real(pugi::xml_node node, const char* name) const {
+    pugi::xml_attribute a = node.attribute(name);
+    if (!a) return std::nullopt;
+    const char* text = a.value();
+    char* end = nullptr;
+    errno = 0;
+    const double value = std::strtod(text, &end);
+    if (end == text || *end != '\0' || errno == ERANGE) {
+      fail(node, std::string("attribute '") + name + "' is not a number: '" + text + "'");
+    }
+    return value;
+  }
+
+  unsigned long long unsigned_integer(pugi::xml_node node, const char* name) const {
+    const std::string text = required(node, name);
+    char* end = nullptr;
+    errno = 0;
+    const unsigned long long value = std::strtoull(text.c_str(), &end, 10);
+    if (text.empty() || *end != '\0' || errno == ERANGE || text[0] == '-') {
+      fail(node, std::string("attribute '") + name + "' is not an unsigned integer: '" + text +
+                     "'");
+    }
+    return value;
+  }
+
+  std::size_t line(pugi::xml_node node) const { return lines_.line_of(node.offset_debug()); }
+
+  ScalarVariable variable(pugi::xml_node sv) const {
+    ScalarVariable v;
+    v.line = line(sv);
+    v.name = required(sv, "name");
+    const auto vr = unsigned_integer(sv, "valueReference");
+    if (vr > 0xffffffffull) fail(sv, "valueReference " + std::to_string(vr) + " is too large");
+    v.value_reference = static_cast<fmi2ValueReference>(vr);
+    v.description = sv.attribute("description").value();
+    const std::string causality = sv.attribute("causality").as_string("local");
+    const std::string variability = sv.attribute("variability").as_string("continuous");
+    const auto c = fmi2::parse_causality(causality);
+    if (!c) fail(sv, "variable '" + v.name + "': unknown causality '" + causality + "'");
+    const auto var = fmi2::parse_variability(variability);
+    if (!var) fail(sv, "variable '" + v.name + "': unknown variability '" + variability + "'");
+    v.causality = *c;
+    v.variability = *var;
+    if (pugi::xml_attribute initial = sv.attribute("initial")) {
+      v.initial = fmi2::parse_initial(initial.value());
+      if (!v.initial) {
+        fail(sv, "variable '" + v.name + "': unknown initial '" + initial.value() + "'");
+      }
+    }
+    pugi::xml_node element = sv.first_child();
+    while (element && element.type() != pugi::node_element) element = element.next_sibling();
+    if (!element) fail(sv, "variable '" + v.name + "' has no type element");
+    const std::string_view type = element.name();
+    if (type == "Enumeration") {
+      v.type = VariableType::kInteger;
+    } else if (const auto t = fmi2::parse_variable_type(type)) {
+      v.type = *t;
+    } else {
+      fail(element, "variable '" + v.name + "': unknown type element <" + std::string(type) + ">");
+    }
+    if (pugi::xml_attribute start = element.attribute("start")) v.start = start.value();
+    v.unit = element.attribute("unit").value();
+    v.min = real(element, "min");
+    v.max = real(element, "max");
+    return v;
+  }
+
+  std::vector<std::size_t> unknowns(pugi::xml_node list) const {
+    std::vector<std::size_t> indices;
+    for (pugi::xml_node u : list.children("Unknown")) {
+      indices.push_back(static_cast<std::size_t>(unsigned_integer(u, "index")));
+    }
+    return indices;
+  }
+
+ private:
+  LineIndex lines_;
+  std::string source_;
+};
+
+}  // namespace
+
+const ScalarVariable* ModelDescription::find(std::string_view name) const {
+  const auto it = index_by_name.find(std::string(name));
+  return it == index_by_name.end() ? nullptr : &variables[it->second];
+}
+
+ModelDescription parse_model_description(std::string_view xml, const std::string& source) {
+  pugi::xml_document doc;
+  const pugi::xml_parse_result parsed = doc.load_buffer(xml.data(), xml.size());
+  Parser p(xml, source);
+  if (!parsed) {
+    LineIndex lines(xml);
+    throw FmuError(source + ":" + std::to_string(lines.line_of(parsed.offset)) +
+                   ": malformed XML: " + parsed.description());
+  }
+  pugi::xml_node root = doc.child("fmiModelDescription");
+  if (!root) throw FmuError(source + ": no <fmiModelDescription> root element");
+
+  ModelDescription md;
+  md.fmi_version = p.required(root, "fmiVersion");
+  if (md.fmi_version != "2.0") {
+    p.fail(root, "fmiVersion is '" + md.fmi_version + "'; this importer reads FMI 2.0");
+  }
+  md.model_name = p.required(root, "modelName");
+  md.guid = p.required(root, "guid");
+  md.description = root.attribute("description").value();
+  md.generation_tool = root.attribute("generationTool").value();
+
+  pugi::xml_node cs = root.child("CoSimulation");
+  if (!cs) p.fail(root, "no <CoSimulation> element: not a Co-Simulation FMU");
+  CoSimulationCapabilities& c = md.co_simulation;
+  c.model_identifier = p.required(cs, "modelIdentifier");
+  c.needs_execution_tool = p.boolean(cs, "needsExecutionTool", false);
+  c.can_handle_variable_communication_step_size =
+      p.boolean(cs, "canHandleVariableCommunicationStepSize", false);
+  c.can_interpolate_inputs = p.boolean(cs, "canInterpolateInputs", false);
+  c.max_output_derivative_order = cs.attribute("maxOutputDerivativeOrder").as_int(0);
+  c.can_run_asynchronously = p.boolean(cs, "canRunAsynchronuously", false);
+  c.can_be_instantiated_only_once_per_process =
+      p.boolean(cs, "canBeInstantiatedOnlyOncePerProcess", false);
+  c.can_not_use_memory_management_functions =
+      p.boolean(cs, "canNotUseMemoryManagementFunctions", false);
+  c.can_get_and_set_fmu_state = p.boolean(cs, "canGetAndSetFMUstate", false);
+  c.can_serialize_fmu_state = p.boolean(cs, "canSerializeFMUstate", false);
+  c.provides_directional_derivative = p.boolean(cs, "providesDirectionalDerivative", false);
+
+  if (pugi::xml_node ex = root.child("DefaultExperiment")) {
+    md.default_experiment = {p.real(ex, "startTime"), p.real(ex, "stopTime"),
+                             p.real(ex, "tolerance"), p.real(ex, "stepSize")};
+  }
+  for (pugi::xml_node cat : root.child("LogCategories").children("Category")) {
+    md.log_categories.push_back(p.required(cat, "name"));
+  }
+  pugi::xml_node vars = root.child("ModelVariables");
+  if (!vars) p.fail(root, "no <ModelVariables> element");
+  for (pugi::xml_node sv : vars.children("ScalarVariable")) {
+    md.variables.push_back(p.variable(sv));
+    md.index_by_name.emplace(md.variables.back().name, md.variables.size() - 1);
+  }
+  pugi::xml_node structure = root.child("ModelStructure");
+  if (!structure) p.fail(root, "no <ModelStructure> element");
+  md.outputs = p.unknowns(structure.child("Outputs"));
+  md.initial_unknowns = p.unknowns(structure.child("InitialUnknowns"));
+  return md;
+}
+
+ModelDescription read_model_description(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw FmuError(file.string() + ": cannot open");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_model_description(text.str(), file.string());
+}
+
+std::vector<std::string> check_model_description(const ModelDescription& md) {
+  std::vector<std::string> problems;
+  std::map<std::string, std::size_t> names;
+  std::map<std::pair<VariableType, fmi2ValueReference>, std::string> references;
+  std::set<std::size_t> expected_outputs;
+  std::set<std::size_t> expected_initial_unknowns;
+  for (std::size_t i = 0; i < md.variables.size(); ++i) {
+    const ScalarVariable& v = md.variables[i];
+    const std::string who =
+        "line " + std::to_string(v.line) + ": variable '" + v.name + "': ";
+    if (!names.emplace(v.name, i).second) problems.push_back(who + "duplicate name");
+    const auto [it, fresh] = references.emplace(std::pair{v.type, v.value_reference}, v.name);
+    if (!fresh) {
+      problems.push_back(who + std::string(to_string(v.type)) + " value reference " +
+                         std::to_string(v.value_reference) + " is also used by '" + it->second +
+                         "'");
+    }
+    if (const std::string reason = fmi2::check_combination(v.type, v.causality, v.variability,
+                                                           v.initial, v.start.has_value());
+        !reason.empty()) {
+      problems.push_back(who + reason);
+    }
+    if (v.min && v.max && *v.min > *v.max) problems.push_back(who + "min > max");
+    const auto initial = fmi2::effective_initial(v.causality, v.variability, v.initial);
+    if (v.causality == Causality::kOutput) {
+      expected_outputs.insert(i + 1);
+      if (initial && *initial != Initial::kExact) expected_initial_unknowns.insert(i + 1);
+    }
+    if (v.causality == Causality::kCalculatedParameter) expected_initial_unknowns.insert(i + 1);
+  }
+  auto check_list = [&](const std::vector<std::size_t>& list, const char* element,
+                        const std::set<std::size_t>& required, bool exact) {
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      if (list[k] < 1 || list[k] > md.variables.size()) {
+        problems.push_back(std::string(element) + ": index " + std::to_string(list[k]) +
+                           " is outside 1.." + std::to_string(md.variables.size()));
+      }
+      if (k > 0 && list[k] <= list[k - 1]) {
+        problems.push_back(std::string(element) + ": indices are not in ascending order");
+      }
+    }
+    const std::set<std::size_t> listed(list.begin(), list.end());
+    for (std::size_t index : required) {
+      if (!listed.contains(index)) {
+        problems.push_back(std::string(element) + ": variable '" +
+                           md.variables[index - 1].name + "' (index " + std::to_string(index) +
+                           ") must be listed");
+      }
+    }
+    if (!exact) return;
+    for (std::size_t index : listed) {
+      if (!required.contains(index) && index >= 1 && index <= md.variables.size()) {
+        problems.push_back(std::string(element) + ": variable '" +
+                           md.variables[index - 1].name + "' (index " + std::to_string(index) +
+                           ") is not an output");
+      }
+    }
+  };
+  check_list(md.outputs, "ModelStructure/Outputs", expected_outputs, true);
+  // InitialUnknowns may also hold states and derivatives (Model Exchange), so
+  // only the required entries are checked.
+  check_list(md.initial_unknowns, "ModelStructure/InitialUnknowns", expected_initial_unknowns,
+             false);
+  return problems;
+}
+
+}  // namespace telecosim::fmu_import

@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Installs every build, test and example dependency of telecosim from Debian 12 packages.
+# Idempotent: packages already present are skipped, so running it twice costs a few seconds.
+set -euo pipefail
+
+packages=(
+  # toolchain
+  build-essential cmake ninja-build pkg-config clang-format
+  # tests and benchmarks
+  libgtest-dev libgmock-dev libbenchmark-dev
+  # fmu_api: XML and zip
+  libpugixml-dev libzip-dev
+  # libzip's CMake package config refers to its command-line tools
+  zipcmp zipmerge ziptool
+  # master: config, CLI, logging
+  libyaml-cpp-dev libcli11-dev libfmt-dev libspdlog-dev
+  # plant: maths, multibody, URDF (urdf_parser.h includes <tinyxml.h>)
+  libeigen3-dev libsimbody-dev liburdfdom-dev liburdfdom-headers-dev libtinyxml-dev
+  # examples: figures; hardware tests: an independent socketcand client
+  python3-matplotlib python3-can
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+echo "install-deps: done"

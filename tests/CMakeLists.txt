@@ -1,0 +1,38 @@
+add_subdirectory(fixtures/probe_fmu)
+add_subdirectory(fixtures/c_oscillator)
+
+# telecosim_add_test(<name> SOURCES <src>... [LINK_LIBRARIES <lib>...] [FMUS <fmu-target>...])
+# One GoogleTest executable; each FMU named is built first and its .fmu path
+# and unpacked directory are passed as TELECOSIM_<NAME>_FMU / _DIR definitions.
+function(telecosim_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LINK_LIBRARIES;FMUS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main GTest::gmock ${ARG_LINK_LIBRARIES})
+  telecosim_warnings(${name})
+  foreach(fmu IN LISTS ARG_FMUS)
+    add_dependencies(${name} ${fmu}_fmu)
+    string(TOUPPER ${fmu} upper)
+    get_target_property(file ${fmu}_fmu FMU_FILE)
+    get_target_property(dir ${fmu}_fmu FMU_DIRECTORY)
+    target_compile_definitions(${name} PRIVATE TELECOSIM_${upper}_FMU="${file}"
+                                               TELECOSIM_${upper}_DIR="${dir}")
+  endforeach()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+telecosim_add_test(fmu_api_test
+  SOURCES
+    fmu_api/variable_test.cpp
+    fmu_api/model_info_test.cpp
+    fmu_api/resource_uri_test.cpp
+    fmu_api/model_description_test.cpp
+    fmu_api/state_machine_test.cpp
+    fmu_api/values_test.cpp
+    fmu_api/fmu_state_test.cpp
+    fmu_api/first_order_lag_test.cpp
+    fmu_api/importer_test.cpp
+  LINK_LIBRARIES telecosim::fmu_import telecosim::fmu_framework libzip::zip
+  FMUS probe first_order_lag c_oscillator)
+target_compile_definitions(fmu_api_test PRIVATE
+  TELECOSIM_C_OSCILLATOR_NO_DO_STEP_SO="$<TARGET_FILE:c_oscillator_no_do_step>")
+add_dependencies(fmu_api_test c_oscillator_no_do_step)

@@ -1,0 +1,121 @@
+// The generated modelDescription.xml against the standard's structural rules,
+// and the rule checker against descriptions broken on purpose.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <pugixml.hpp>
+#include <set>
+
+#include "telecosim/fmu_import/error.hpp"
+#include "telecosim/fmu_import/model_description.hpp"
+
+namespace telecosim::fmu_import {
+namespace {
+
+using ::testing::HasSubstr;
+
+const std::filesystem::path kProbeXml = std::filesystem::path(TELECOSIM_PROBE_DIR) / "modelDescription.xml";
+
+TEST(GeneratedModelDescription, ParsesAndSatisfiesTheStructuralRules) {
+  const ModelDescription md = read_model_description(kProbeXml);
+  EXPECT_EQ(md.fmi_version, "2.0");
+  EXPECT_EQ(md.co_simulation.model_identifier, "probe");
+  EXPECT_TRUE(md.co_simulation.can_get_and_set_fmu_state);
+  EXPECT_TRUE(md.co_simulation.can_serialize_fmu_state);
+  EXPECT_FALSE(md.co_simulation.can_run_asynchronously);
+  const auto problems = check_model_description(md);
+  EXPECT_TRUE(problems.empty()) << ::testing::PrintToString(problems);
+}
+
+TEST(GeneratedModelDescription, OutputsAndInitialUnknownsAreTheOnesOfTheTable) {
+  const ModelDescription md = read_model_description(kProbeXml);
+  // By hand from probe.cpp: y.0..y.31, time, integral (calculated) and
+  // count, flag (exact) are outputs; `calculated` is a calculatedParameter.
+  std::set<std::string> outputs;
+  for (std::size_t index : md.outputs) outputs.insert(md.variables.at(index - 1).name);
+  EXPECT_EQ(outputs.size(), 36u);
+  EXPECT_TRUE(outputs.contains("y.31") && outputs.contains("count") && outputs.contains("flag"));
+  std::set<std::string> initial;
+  for (std::size_t index : md.initial_unknowns) initial.insert(md.variables.at(index - 1).name);
+  EXPECT_EQ(initial.size(), 32u + 3u);  // y.*, time, integral, calculated
+  EXPECT_TRUE(initial.contains("calculated"));
+  EXPECT_FALSE(initial.contains("count"));  // initial="exact" outputs are known
+}
+
+TEST(GeneratedModelDescription, HasUnitsWithSiBaseUnitsAndLogCategories) {
+  pugi::xml_document doc;
+  ASSERT_TRUE(doc.load_file(kProbeXml.c_str()));
+  const pugi::xml_node m =
+      doc.select_node("/fmiModelDescription/UnitDefinitions/Unit[@name='m']/BaseUnit").node();
+  ASSERT_TRUE(m);
+  EXPECT_EQ(m.attribute("m").as_int(), 1);
+  EXPECT_FALSE(m.attribute("s"));
+  const ModelDescription md = read_model_description(kProbeXml);
+  EXPECT_THAT(md.log_categories, ::testing::Contains("logStatusError"));
+  const ScalarVariable* cmd = md.find("cmd");
+  ASSERT_NE(cmd, nullptr);
+  EXPECT_EQ(cmd->min, -1.0);
+  EXPECT_EQ(cmd->max, 1.0);
+  EXPECT_EQ(cmd->start, "0");
+}
+
+std::string wrap(const std::string& variables, const std::string& structure) {
+  return R"(<?xml version="1.0"?>
+<fmiModelDescription fmiVersion="2.0" modelName="T" guid="{1}">
+  <CoSimulation modelIdentifier="t"/>
+  <ModelVariables>
+)" + variables + R"(
+  </ModelVariables>
+  <ModelStructure>)" + structure + R"(</ModelStructure>
+</fmiModelDescription>)";
+}
+
+const std::string kOutput =
+    R"(<ScalarVariable name="y" valueReference="0" causality="output"><Real/></ScalarVariable>)";
+
+TEST(CheckModelDescription, AcceptsAMinimalSoundDescription) {
+  const auto md = parse_model_description(
+      wrap(kOutput, R"(<Outputs><Unknown index="1"/></Outputs><InitialUnknowns><Unknown index="1"/></InitialUnknowns>)"),
+      "t.xml");
+  EXPECT_TRUE(check_model_description(md).empty());
+}
+
+TEST(CheckModelDescription, FindsEachBrokenRule) {
+  const std::string vars =
+      kOutput +
+      R"(<ScalarVariable name="y" valueReference="0" causality="local"><Real/></ScalarVariable>
+         <ScalarVariable name="p" valueReference="1" causality="parameter" variability="continuous"><Real start="1"/></ScalarVariable>
+         <ScalarVariable name="u" valueReference="2" causality="input"><Real/></ScalarVariable>)";
+  const auto md = parse_model_description(wrap(vars, R"(<Outputs><Unknown index="7"/></Outputs>)"), "t.xml");
+  const auto problems = check_model_description(md);
+  const std::string all = ::testing::PrintToString(problems);
+  EXPECT_THAT(all, HasSubstr("'y': duplicate name"));
+  EXPECT_THAT(all, HasSubstr("Real value reference 0 is also used by 'y'"));
+  EXPECT_THAT(all, HasSubstr("'p': causality=\\\"parameter\\\" with variability=\\\"continuous\\\""));
+  EXPECT_THAT(all, HasSubstr("'u': a start value is required"));
+  EXPECT_THAT(all, HasSubstr("Outputs: index 7 is outside 1..4"));
+  EXPECT_THAT(all, HasSubstr("Outputs: variable 'y' (index 1) must be listed"));
+  EXPECT_THAT(all, HasSubstr("InitialUnknowns: variable 'y' (index 1) must be listed"));
+}
+
+TEST(ParseModelDescription, ErrorsNameTheSourceAndLine) {
+  try {
+    (void)parse_model_description("<?xml version=\"1.0\"?>\n<fmiModelDescription>\n<oops", "broken.xml");
+    FAIL() << "no error";
+  } catch (const FmuError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("broken.xml:3: malformed XML"));
+  }
+  try {
+    (void)parse_model_description(wrap(R"(<ScalarVariable name="a" causality="output"><Real/></ScalarVariable>)", ""),
+                                  "novr.xml");
+    FAIL() << "no error";
+  } catch (const FmuError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("novr.xml:5: <ScalarVariable> lacks the attribute 'valueReference'"));
+  }
+  EXPECT_THROW((void)parse_model_description(
+                   R"(<fmiModelDescription fmiVersion="3.0" modelName="a" guid="g"/>)", "v3.xml"),
+               FmuError);
+}
+
+}  // namespace
+}  // namespace telecosim::fmu_import
