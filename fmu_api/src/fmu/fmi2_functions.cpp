@@ -32,6 +32,9 @@
 #include "telecosim/fmu/slave.hpp"
 
 namespace telecosim::fmu {
+
+class Fmi2Instance;
+
 namespace {
 
 /// States of the FMI 2.0 Co-Simulation state machine, one bit each.
@@ -93,6 +96,14 @@ constexpr std::uint32_t kInstanceMagic = 0x54435346;  // "TCSF"
 constexpr std::uint32_t kStateMagic = 0x54435353;     // "TCSS"
 constexpr std::uint32_t kStateFormatVersion = 1;
 
+/// What an fmi2Component points to: a plain struct, so that a NULL or foreign
+/// handle can be recognised by its magic before anything is dereferenced as
+/// an instance.
+struct ComponentHandle {
+  std::uint32_t magic;
+  Fmi2Instance* instance;
+};
+
 /// An FMU state as handed out by fmi2GetFMUstate: the serialised bytes.
 struct SavedState {
   std::uint32_t magic = kStateMagic;
@@ -117,8 +128,9 @@ class Fmi2Instance final : public LogSink {
     slave_->log_sink_ = this;
   }
 
-  [[nodiscard]] bool valid() const { return magic_ == kInstanceMagic; }
-  void invalidate() { magic_ = 0; }
+  /// The handle given to the importer as the fmi2Component.
+  [[nodiscard]] ComponentHandle* handle() { return &handle_; }
+  void invalidate() { handle_.magic = 0; }
 
   void log(fmi2Status status, std::string_view category, std::string_view message) override {
     if (logger_ == nullptr) return;
@@ -632,7 +644,7 @@ class Fmi2Instance final : public LogSink {
     setup_ = p.setup;
   }
 
-  std::uint32_t magic_ = kInstanceMagic;
+  ComponentHandle handle_{kInstanceMagic, this};
   std::string name_;
   fmi2CallbackLogger logger_;
   fmi2ComponentEnvironment environment_;
@@ -650,8 +662,8 @@ namespace {
 /// The instance behind a handle, or nullptr for NULL or a foreign pointer
 /// (nothing can be logged then: the logger lives in the instance).
 Fmi2Instance* instance_of(fmi2Component c) {
-  auto* instance = static_cast<Fmi2Instance*>(c);
-  return instance != nullptr && instance->valid() ? instance : nullptr;
+  const auto* handle = static_cast<const ComponentHandle*>(c);
+  return handle != nullptr && handle->magic == kInstanceMagic ? handle->instance : nullptr;
 }
 
 template <typename Body>
@@ -721,7 +733,7 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
     auto instance = std::make_unique<Fmi2Instance>(instanceName, *functions, loggingOn != 0);
     instance->attach(fmu::create_slave({info, instanceName, resources}));
     ++fmu::g_instances_alive;
-    return instance.release();
+    return instance.release()->handle();
   } catch (const std::exception& e) {
     return fail(e.what());
   } catch (...) {
