@@ -83,22 +83,37 @@ void BM_GetReal32(benchmark::State& state) {
 }
 BENCHMARK(BM_GetReal32);
 
-void BM_DoStep(benchmark::State& state) {
-  Fixture& f = fixture();
-  const auto step = f.fmu->functions().do_step;
-  fmi2Component c = f.instance.component();
-  // Continue from wherever earlier runs left the clock, counting steps.
-  double t = f.instance.get_real("time");
+/// fmi2DoStep with `instance` at time `t0`, advancing the clock by counting.
+void step_loop(benchmark::State& state, const telecosim::fmu_import::Fmu& fmu, fmi2Component c,
+               double t0) {
+  const auto step = fmu.functions().do_step;
   const double h = 1e-3;
   long long n = 0;
-  const double t0 = t;
+  double t = t0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(step(c, t, h, fmi2True));
     ++n;
     t = t0 + static_cast<double>(n) * h;
   }
 }
-BENCHMARK(BM_DoStep);
+
+/// The trivial FMU: first_order_lag, whose step is one exp().
+void BM_DoStepTrivial(benchmark::State& state) {
+  static const auto fmu = Fmu::load(TELECOSIM_FIRST_ORDER_LAG_FMU);
+  Instance lag(fmu, "lag");
+  lag.setup_experiment(0.0);
+  lag.enter_initialization_mode();
+  lag.exit_initialization_mode();
+  step_loop(state, *fmu, lag.component(), 0.0);
+}
+BENCHMARK(BM_DoStepTrivial);
+
+/// The probe: copies 32 Reals, integrates one, toggles a Boolean.
+void BM_DoStepProbe32(benchmark::State& state) {
+  Fixture& f = fixture();
+  step_loop(state, *f.fmu, f.instance.component(), f.instance.get_real("time"));
+}
+BENCHMARK(BM_DoStepProbe32);
 
 }  // namespace
 

@@ -51,7 +51,8 @@ int main(int argc, char** argv) {
           t_end <= step_time_s ? 0.0 : gain * (1 - std::exp(-(t_end - step_time_s) / tau_s));
       worst = std::max(worst, std::abs(y - exact));
       csv << t_end << ',' << u << ',' << y << ',' << exact << '\n';
-      if ((n + 1) % 25 == 0) std::printf("%8.2f %10.6f %12.6f %10.1e\n", t_end, y, exact, y - exact);
+      if ((n + 1) % 25 == 0)
+        std::printf("%8.2f %10.6f %12.6f %10.1e\n", t_end, y, exact, y - exact);
     }
     lag.terminate();
     std::printf("largest deviation from the analytic response: %.2e; wrote %s\n", worst,

@@ -117,7 +117,7 @@ TEST(FmuState, RestoringAGoodStateLeavesTheErrorState) {
   const FmuState good = i.get_state();
   EXPECT_THROW(i.set_real("cmd", std::nan("")), FmiCallError);
   EXPECT_THROW((void)i.do_step(0.0, 0.1), FmiCallError);  // error state
-  i.set_state(good);  // FMI 2.0: the way back from fmi2Error
+  i.set_state(good);                                      // FMI 2.0: the way back from fmi2Error
   EXPECT_EQ(i.do_step(0.0, 0.1), fmi2OK);
 }
 

@@ -88,8 +88,9 @@ TEST(Importer, InstanceKeepsItsFmuAlive) {
 class DamagedFmu : public ::testing::Test {
  protected:
   void SetUp() override {
-    work_ = fs::temp_directory_path() / ("telecosim-damaged-" + std::to_string(::getpid()) + "-" +
-                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    work_ = fs::temp_directory_path() /
+            ("telecosim-damaged-" + std::to_string(::getpid()) + "-" +
+             ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(work_);
     fs::create_directories(work_ / "unpack");
   }
@@ -127,14 +128,15 @@ class DamagedFmu : public ::testing::Test {
   }
 
   const std::string xml_ = std::string(TELECOSIM_C_OSCILLATOR_DIR) + "/modelDescription.xml";
-  const std::string so_ = std::string(TELECOSIM_C_OSCILLATOR_DIR) + "/binaries/linux64/c_oscillator.so";
+  const std::string so_ =
+      std::string(TELECOSIM_C_OSCILLATOR_DIR) + "/binaries/linux64/c_oscillator.so";
   std::deque<std::string> storage_;
   fs::path work_;
 };
 
 TEST_F(DamagedFmu, TheGoodOneLoadsAndLeavesNothingBehind) {
-  const fs::path good = zip("good.fmu", {{"modelDescription.xml", xml_},
-                                         {"binaries/linux64/c_oscillator.so", so_}});
+  const fs::path good =
+      zip("good.fmu", {{"modelDescription.xml", xml_}, {"binaries/linux64/c_oscillator.so", so_}});
   {
     const auto fmu = Fmu::load(good, {.unpack_root = work_ / "unpack"});
     EXPECT_FALSE(fs::is_empty(work_ / "unpack"));
@@ -153,27 +155,28 @@ TEST_F(DamagedFmu, MissingBinary) {
 }
 
 TEST_F(DamagedFmu, MissingSymbol) {
-  expect_load_error(zip("c.fmu", {{"modelDescription.xml", xml_},
-                                  {"binaries/linux64/c_oscillator.so",
-                                   TELECOSIM_C_OSCILLATOR_NO_DO_STEP_SO}}),
-                    "does not export the required function fmi2DoStep");
+  expect_load_error(
+      zip("c.fmu", {{"modelDescription.xml", xml_},
+                    {"binaries/linux64/c_oscillator.so", TELECOSIM_C_OSCILLATOR_NO_DO_STEP_SO}}),
+      "does not export the required function fmi2DoStep");
 }
 
 TEST_F(DamagedFmu, MalformedXml) {
-  expect_load_error(zip("d.fmu", {{"binaries/linux64/c_oscillator.so", so_}},
-                        {{"modelDescription.xml", "<?xml version=\"1.0\"?>\n<fmiModelDescription\n  fmiVersion=\"2.0\"\n<"}}),
-                    "modelDescription.xml:4: malformed XML");
+  expect_load_error(
+      zip("d.fmu", {{"binaries/linux64/c_oscillator.so", so_}},
+          {{"modelDescription.xml",
+            "<?xml version=\"1.0\"?>\n<fmiModelDescription\n  fmiVersion=\"2.0\"\n<"}}),
+      "modelDescription.xml:4: malformed XML");
 }
 
 TEST_F(DamagedFmu, XmlBreakingTheRules) {
-  expect_load_error(
-      zip("e.fmu", {{"binaries/linux64/c_oscillator.so", so_}},
-          {{"modelDescription.xml",
-            R"(<fmiModelDescription fmiVersion="2.0" modelName="x" guid="{1}">
+  expect_load_error(zip("e.fmu", {{"binaries/linux64/c_oscillator.so", so_}},
+                        {{"modelDescription.xml",
+                          R"(<fmiModelDescription fmiVersion="2.0" modelName="x" guid="{1}">
 <CoSimulation modelIdentifier="c_oscillator"/><ModelVariables>
 <ScalarVariable name="u" valueReference="0" causality="input"><Real/></ScalarVariable>
 </ModelVariables><ModelStructure/></fmiModelDescription>)"}}),
-      "'u': a start value is required");
+                    "'u': a start value is required");
 }
 
 TEST_F(DamagedFmu, EntryEscapingTheDirectory) {
@@ -192,8 +195,8 @@ TEST_F(DamagedFmu, WrongGuidInTheDescription) {
   std::ifstream in(xml_);
   std::string text((std::istreambuf_iterator<char>(in)), {});
   text.replace(text.find("{5a3c"), 5, "{0000");
-  const fs::path fmu = zip("g.fmu", {{"binaries/linux64/c_oscillator.so", so_}},
-                           {{"modelDescription.xml", text}});
+  const fs::path fmu =
+      zip("g.fmu", {{"binaries/linux64/c_oscillator.so", so_}}, {{"modelDescription.xml", text}});
   const auto loaded = Fmu::load(fmu, {.unpack_root = work_ / "unpack"});
   try {
     Instance i(loaded, "x");

@@ -14,7 +14,8 @@ namespace {
 
 using ::testing::HasSubstr;
 
-const std::filesystem::path kProbeXml = std::filesystem::path(TELECOSIM_PROBE_DIR) / "modelDescription.xml";
+const std::filesystem::path kProbeXml =
+    std::filesystem::path(TELECOSIM_PROBE_DIR) / "modelDescription.xml";
 
 TEST(GeneratedModelDescription, ParsesAndSatisfiesTheStructuralRules) {
   const ModelDescription md = read_model_description(kProbeXml);
@@ -64,9 +65,11 @@ std::string wrap(const std::string& variables, const std::string& structure) {
 <fmiModelDescription fmiVersion="2.0" modelName="T" guid="{1}">
   <CoSimulation modelIdentifier="t"/>
   <ModelVariables>
-)" + variables + R"(
+)" + variables +
+         R"(
   </ModelVariables>
-  <ModelStructure>)" + structure + R"(</ModelStructure>
+  <ModelStructure>)" +
+         structure + R"(</ModelStructure>
 </fmiModelDescription>)";
 }
 
@@ -75,7 +78,9 @@ const std::string kOutput =
 
 TEST(CheckModelDescription, AcceptsAMinimalSoundDescription) {
   const auto md = parse_model_description(
-      wrap(kOutput, R"(<Outputs><Unknown index="1"/></Outputs><InitialUnknowns><Unknown index="1"/></InitialUnknowns>)"),
+      wrap(
+          kOutput,
+          R"(<Outputs><Unknown index="1"/></Outputs><InitialUnknowns><Unknown index="1"/></InitialUnknowns>)"),
       "t.xml");
   EXPECT_TRUE(check_model_description(md).empty());
 }
@@ -86,12 +91,14 @@ TEST(CheckModelDescription, FindsEachBrokenRule) {
       R"(<ScalarVariable name="y" valueReference="0" causality="local"><Real/></ScalarVariable>
          <ScalarVariable name="p" valueReference="1" causality="parameter" variability="continuous"><Real start="1"/></ScalarVariable>
          <ScalarVariable name="u" valueReference="2" causality="input"><Real/></ScalarVariable>)";
-  const auto md = parse_model_description(wrap(vars, R"(<Outputs><Unknown index="7"/></Outputs>)"), "t.xml");
+  const auto md =
+      parse_model_description(wrap(vars, R"(<Outputs><Unknown index="7"/></Outputs>)"), "t.xml");
   const auto problems = check_model_description(md);
   const std::string all = ::testing::PrintToString(problems);
   EXPECT_THAT(all, HasSubstr("'y': duplicate name"));
   EXPECT_THAT(all, HasSubstr("Real value reference 0 is also used by 'y'"));
-  EXPECT_THAT(all, HasSubstr("'p': causality=\\\"parameter\\\" with variability=\\\"continuous\\\""));
+  EXPECT_THAT(all,
+              HasSubstr("'p': causality=\\\"parameter\\\" with variability=\\\"continuous\\\""));
   EXPECT_THAT(all, HasSubstr("'u': a start value is required"));
   EXPECT_THAT(all, HasSubstr("Outputs: index 7 is outside 1..4"));
   EXPECT_THAT(all, HasSubstr("Outputs: variable 'y' (index 1) must be listed"));
@@ -100,17 +107,20 @@ TEST(CheckModelDescription, FindsEachBrokenRule) {
 
 TEST(ParseModelDescription, ErrorsNameTheSourceAndLine) {
   try {
-    (void)parse_model_description("<?xml version=\"1.0\"?>\n<fmiModelDescription>\n<oops", "broken.xml");
+    (void)parse_model_description("<?xml version=\"1.0\"?>\n<fmiModelDescription>\n<oops",
+                                  "broken.xml");
     FAIL() << "no error";
   } catch (const FmuError& e) {
     EXPECT_THAT(e.what(), HasSubstr("broken.xml:3: malformed XML"));
   }
   try {
-    (void)parse_model_description(wrap(R"(<ScalarVariable name="a" causality="output"><Real/></ScalarVariable>)", ""),
-                                  "novr.xml");
+    (void)parse_model_description(
+        wrap(R"(<ScalarVariable name="a" causality="output"><Real/></ScalarVariable>)", ""),
+        "novr.xml");
     FAIL() << "no error";
   } catch (const FmuError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("novr.xml:5: <ScalarVariable> lacks the attribute 'valueReference'"));
+    EXPECT_THAT(e.what(),
+                HasSubstr("novr.xml:5: <ScalarVariable> lacks the attribute 'valueReference'"));
   }
   EXPECT_THROW((void)parse_model_description(
                    R"(<fmiModelDescription fmiVersion="3.0" modelName="a" guid="g"/>)", "v3.xml"),

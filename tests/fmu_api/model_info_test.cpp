@@ -39,7 +39,8 @@ TEST(ModelInfo, AcceptsAValidTableAndBuildsLookups) {
 
 TEST(ModelInfo, GuidIsAUuidAndFollowsTheTable) {
   const ModelInfo a(minimal());
-  EXPECT_TRUE(std::regex_match(a.guid(), std::regex(R"(\{[0-9a-f]{8}-[0-9a-f]{4}-[0-9a-f]{4}-[0-9a-f]{4}-[0-9a-f]{12}\})")))
+  EXPECT_TRUE(std::regex_match(
+      a.guid(), std::regex(R"(\{[0-9a-f]{8}-[0-9a-f]{4}-[0-9a-f]{4}-[0-9a-f]{4}-[0-9a-f]{12}\})")))
       << a.guid();
   EXPECT_EQ(ModelInfo(minimal()).guid(), a.guid());  // deterministic
   ModelDefinition changed = minimal();
@@ -69,10 +70,12 @@ TEST(ModelInfo, RejectsIllegalCombinationsAndStarts) {
                                  .causality = Causality::kInput,
                                  .variability = Variability::kFixed,
                                  .start = 1.0});
-  d.variables.push_back(Variable{.name = "typed", .value_reference = 6,
+  d.variables.push_back(Variable{.name = "typed",
+                                 .value_reference = 6,
                                  .type = VariableType::kInteger,
                                  .causality = Causality::kParameter,
-                                 .variability = Variability::kFixed, .start = 1.5});
+                                 .variability = Variability::kFixed,
+                                 .start = 1.5});
   Variable range = real_parameter("range", 7, 5.0, "m", "");
   range.min = 0;
   range.max = 1;

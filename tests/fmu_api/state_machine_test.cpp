@@ -14,16 +14,29 @@ namespace {
 
 using ::testing::HasSubstr;
 
-enum class S { kInstantiated, kInitializationMode, kStepComplete, kStepFailed, kTerminated, kError };
+enum class S {
+  kInstantiated,
+  kInitializationMode,
+  kStepComplete,
+  kStepFailed,
+  kTerminated,
+  kError
+};
 
 const char* name(S s) {
   switch (s) {
-    case S::kInstantiated: return "instantiated";
-    case S::kInitializationMode: return "initializationMode";
-    case S::kStepComplete: return "stepComplete";
-    case S::kStepFailed: return "stepFailed";
-    case S::kTerminated: return "terminated";
-    case S::kError: return "error";
+    case S::kInstantiated:
+      return "instantiated";
+    case S::kInitializationMode:
+      return "initializationMode";
+    case S::kStepComplete:
+      return "stepComplete";
+    case S::kStepFailed:
+      return "stepFailed";
+    case S::kTerminated:
+      return "terminated";
+    case S::kError:
+      return "error";
   }
   return "";
 }
@@ -61,31 +74,71 @@ struct Call {
 
 std::vector<Call> calls() {
   const std::set<S> all{S::kInstantiated, S::kInitializationMode, S::kStepComplete,
-                        S::kStepFailed, S::kTerminated, S::kError};
+                        S::kStepFailed,   S::kTerminated,         S::kError};
   const std::set<S> getters{S::kInitializationMode, S::kStepComplete, S::kStepFailed,
                             S::kTerminated, S::kError};
   const std::set<S> status{S::kStepComplete, S::kStepFailed, S::kTerminated};
   return {
-      {"fmi2SetDebugLogging", [](CApiHarness& h) { return h.f().set_debug_logging(h.c, fmi2True, 0, nullptr); }, all},
-      {"fmi2SetupExperiment", [](CApiHarness& h) { return h.f().setup_experiment(h.c, fmi2False, 0, 0.0, fmi2False, 0); }, {S::kInstantiated}},
-      {"fmi2EnterInitializationMode", [](CApiHarness& h) { return h.f().enter_initialization_mode(h.c); }, {S::kInstantiated}},
-      {"fmi2ExitInitializationMode", [](CApiHarness& h) { return h.f().exit_initialization_mode(h.c); }, {S::kInitializationMode}},
-      {"fmi2Terminate", [](CApiHarness& h) { return h.f().terminate(h.c); }, {S::kStepComplete, S::kStepFailed}},
+      {"fmi2SetDebugLogging",
+       [](CApiHarness& h) { return h.f().set_debug_logging(h.c, fmi2True, 0, nullptr); }, all},
+      {"fmi2SetupExperiment",
+       [](CApiHarness& h) { return h.f().setup_experiment(h.c, fmi2False, 0, 0.0, fmi2False, 0); },
+       {S::kInstantiated}},
+      {"fmi2EnterInitializationMode",
+       [](CApiHarness& h) { return h.f().enter_initialization_mode(h.c); },
+       {S::kInstantiated}},
+      {"fmi2ExitInitializationMode",
+       [](CApiHarness& h) { return h.f().exit_initialization_mode(h.c); },
+       {S::kInitializationMode}},
+      {"fmi2Terminate",
+       [](CApiHarness& h) { return h.f().terminate(h.c); },
+       {S::kStepComplete, S::kStepFailed}},
       {"fmi2Reset", [](CApiHarness& h) { return h.f().reset(h.c); }, all},
-      {"fmi2GetReal", [](CApiHarness& h) { fmi2ValueReference vr = h.vr("y.0"); double v; return h.f().get_real(h.c, &vr, 1, &v); }, getters},
-      {"fmi2SetReal", [](CApiHarness& h) { fmi2ValueReference vr = h.vr("u.0"); double v = 1; return h.f().set_real(h.c, &vr, 1, &v); },
+      {"fmi2GetReal",
+       [](CApiHarness& h) {
+         fmi2ValueReference vr = h.vr("y.0");
+         double v;
+         return h.f().get_real(h.c, &vr, 1, &v);
+       },
+       getters},
+      {"fmi2SetReal",
+       [](CApiHarness& h) {
+         fmi2ValueReference vr = h.vr("u.0");
+         double v = 1;
+         return h.f().set_real(h.c, &vr, 1, &v);
+       },
        {S::kInstantiated, S::kInitializationMode, S::kStepComplete}},
-      {"fmi2GetFMUstate", [](CApiHarness& h) {
+      {"fmi2GetFMUstate",
+       [](CApiHarness& h) {
          fmi2FMUstate s = nullptr;
          const fmi2Status st = h.f().get_fmu_state(h.c, &s);
          if (s != nullptr) h.f().free_fmu_state(h.c, &s);
-         return st; }, all},
-      {"fmi2DoStep", [](CApiHarness& h) { return h.f().do_step(h.c, 0.0, 0.1, fmi2True); }, {S::kStepComplete}},
+         return st;
+       },
+       all},
+      {"fmi2DoStep",
+       [](CApiHarness& h) { return h.f().do_step(h.c, 0.0, 0.1, fmi2True); },
+       {S::kStepComplete}},
       {"fmi2CancelStep", [](CApiHarness& h) { return h.f().cancel_step(h.c); }, {}},
-      {"fmi2GetRealStatus", [](CApiHarness& h) { double t; return h.f().get_real_status(h.c, fmi2LastSuccessfulTime, &t); }, status},
-      {"fmi2GetBooleanStatus", [](CApiHarness& h) { fmi2Boolean b; return h.f().get_boolean_status(h.c, fmi2Terminated, &b); }, status},
+      {"fmi2GetRealStatus",
+       [](CApiHarness& h) {
+         double t;
+         return h.f().get_real_status(h.c, fmi2LastSuccessfulTime, &t);
+       },
+       status},
+      {"fmi2GetBooleanStatus",
+       [](CApiHarness& h) {
+         fmi2Boolean b;
+         return h.f().get_boolean_status(h.c, fmi2Terminated, &b);
+       },
+       status},
       // The slave cannot report on asynchronous steps: fmi2Discard, per the standard.
-      {"fmi2GetStatus", [](CApiHarness& h) { fmi2Status s; return h.f().get_status(h.c, fmi2DoStepStatus, &s); }, status, fmi2Discard},
+      {"fmi2GetStatus",
+       [](CApiHarness& h) {
+         fmi2Status s;
+         return h.f().get_status(h.c, fmi2DoStepStatus, &s);
+       },
+       status, fmi2Discard},
   };
 }
 
@@ -104,7 +157,8 @@ TEST_P(StateMachine, EachFunctionGivesTheStandardsAnswer) {
     } else {
       EXPECT_EQ(got, fmi2Error) << call.function << " in " << name(state);
       EXPECT_TRUE(h.logged(std::string(call.function) + ": illegal call in state " + name(state)))
-          << call.function << " in " << name(state) << " logged:\n" << h.all_messages();
+          << call.function << " in " << name(state) << " logged:\n"
+          << h.all_messages();
     }
   }
 }
@@ -194,7 +248,8 @@ TEST(Instantiate, WrongTypeEmptyNameAndBadResourceUriGiveNull) {
   EXPECT_TRUE(h.logged("instanceName is NULL or empty"));
   fmi2CallbackFunctions none{nullptr, nullptr, nullptr, nullptr, nullptr};
   EXPECT_EQ(h.f().instantiate("x", fmi2ModelExchange, guid.c_str(), "", &none, 0, 0), nullptr);
-  EXPECT_EQ(h.f().instantiate("x", fmi2CoSimulation, guid.c_str(), "http://x/", &none, 0, 0), nullptr);
+  EXPECT_EQ(h.f().instantiate("x", fmi2CoSimulation, guid.c_str(), "http://x/", &none, 0, 0),
+            nullptr);
   EXPECT_EQ(h.f().instantiate("x", fmi2CoSimulation, guid.c_str(), "", nullptr, 0, 0), nullptr);
 }
 
@@ -222,7 +277,7 @@ TEST(Instantiate, TwoInstancesAreIndependent) {
   double ib = 0;
   f.get_real(h.c, &integral, 1, &ia);
   f.get_real(other, &integral, 1, &ib);
-  EXPECT_NEAR(ia, 0.5 * 1.0, 1e-12);   // 10 steps of 0.1 at 0.5
+  EXPECT_NEAR(ia, 0.5 * 1.0, 1e-12);    // 10 steps of 0.1 at 0.5
   EXPECT_NEAR(ib, -0.25 * 0.1, 1e-15);  // 1 step of 0.1 at -0.25
   // An error in one instance leaves the other stepping.
   EXPECT_EQ(f.exit_initialization_mode(other), fmi2Error);
@@ -246,7 +301,7 @@ TEST(Logging, CategoriesGateDebugMessagesButNeverErrors) {
   ASSERT_EQ(h.f().set_debug_logging(h.c, fmi2False, 0, nullptr), fmi2OK);
   h.records.clear();
   EXPECT_EQ(h.f().do_step(h.c, 0.0, 0.1, fmi2True), fmi2Error);  // still initializationMode
-  EXPECT_TRUE(h.logged("illegal call"));  // errors pass with logging off
+  EXPECT_TRUE(h.logged("illegal call"));                         // errors pass with logging off
 }
 
 TEST(NullHandles, AreRejectedWithoutCrashing) {

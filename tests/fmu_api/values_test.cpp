@@ -101,8 +101,9 @@ TEST_F(Values, FixedParameterCanBeSetBeforeButNotAfterInitialisation) {
   ASSERT_EQ(h.f().exit_initialization_mode(h.c), fmi2OK);
   EXPECT_EQ(get_real("calculated"), 10.0);
   EXPECT_EQ(set_real("fixed_param", 6.0), fmi2Error);  // stepComplete
-  EXPECT_TRUE(h.logged("variable 'fixed_param' (causality=parameter, variability=fixed) cannot be "
-                       "set in state stepComplete"));
+  EXPECT_TRUE(
+      h.logged("variable 'fixed_param' (causality=parameter, variability=fixed) cannot be "
+               "set in state stepComplete"));
 }
 
 TEST_F(Values, TunableParameterAndInputsCanBeSetWhileStepping) {

@@ -15,15 +15,21 @@ using V = Variability;
 
 TEST(VariableRules, CausalityVariabilityTableOfTheStandard) {
   // The seven legal columns of the standard's 5x6 table (rows = variability).
-  const std::set<std::pair<C, V>> legal{
-      {C::kParameter, V::kFixed},        {C::kParameter, V::kTunable},
-      {C::kCalculatedParameter, V::kFixed}, {C::kCalculatedParameter, V::kTunable},
-      {C::kInput, V::kDiscrete},         {C::kInput, V::kContinuous},
-      {C::kOutput, V::kConstant},        {C::kOutput, V::kDiscrete},
-      {C::kOutput, V::kContinuous},      {C::kLocal, V::kConstant},
-      {C::kLocal, V::kFixed},            {C::kLocal, V::kTunable},
-      {C::kLocal, V::kDiscrete},         {C::kLocal, V::kContinuous},
-      {C::kIndependent, V::kContinuous}};
+  const std::set<std::pair<C, V>> legal{{C::kParameter, V::kFixed},
+                                        {C::kParameter, V::kTunable},
+                                        {C::kCalculatedParameter, V::kFixed},
+                                        {C::kCalculatedParameter, V::kTunable},
+                                        {C::kInput, V::kDiscrete},
+                                        {C::kInput, V::kContinuous},
+                                        {C::kOutput, V::kConstant},
+                                        {C::kOutput, V::kDiscrete},
+                                        {C::kOutput, V::kContinuous},
+                                        {C::kLocal, V::kConstant},
+                                        {C::kLocal, V::kFixed},
+                                        {C::kLocal, V::kTunable},
+                                        {C::kLocal, V::kDiscrete},
+                                        {C::kLocal, V::kContinuous},
+                                        {C::kIndependent, V::kContinuous}};
   for (int c = 0; c < 6; ++c) {
     for (int v = 0; v < 5; ++v) {
       const auto causality = static_cast<C>(c);
@@ -35,8 +41,7 @@ TEST(VariableRules, CausalityVariabilityTableOfTheStandard) {
       bool has_start = false;
       if (legal_pair) {
         initial = default_initial(causality, variability);
-        has_start = causality == C::kInput ||
-                    (initial && *initial != Initial::kCalculated);
+        has_start = causality == C::kInput || (initial && *initial != Initial::kCalculated);
       }
       const std::string reason =
           check_combination(VariableType::kReal, causality, variability, std::nullopt, has_start);
@@ -58,22 +63,44 @@ TEST(VariableRules, DefaultInitialFollowsTheStandard) {
 
 TEST(VariableRules, InitialAndStartRules) {
   // Inputs need a start and may not carry `initial`.
-  EXPECT_FALSE(check_combination(VariableType::kReal, C::kInput, V::kContinuous, std::nullopt, false).empty());
-  EXPECT_FALSE(check_combination(VariableType::kReal, C::kInput, V::kContinuous, Initial::kExact, true).empty());
+  EXPECT_FALSE(
+      check_combination(VariableType::kReal, C::kInput, V::kContinuous, std::nullopt, false)
+          .empty());
+  EXPECT_FALSE(
+      check_combination(VariableType::kReal, C::kInput, V::kContinuous, Initial::kExact, true)
+          .empty());
   // Parameters are exact only.
-  EXPECT_FALSE(check_combination(VariableType::kReal, C::kParameter, V::kFixed, Initial::kApprox, true).empty());
+  EXPECT_FALSE(
+      check_combination(VariableType::kReal, C::kParameter, V::kFixed, Initial::kApprox, true)
+          .empty());
   // calculated forbids a start; exact/approx require one.
-  EXPECT_FALSE(check_combination(VariableType::kReal, C::kOutput, V::kContinuous, Initial::kCalculated, true).empty());
-  EXPECT_TRUE(check_combination(VariableType::kReal, C::kOutput, V::kContinuous, Initial::kExact, true).empty());
-  EXPECT_FALSE(check_combination(VariableType::kReal, C::kOutput, V::kContinuous, Initial::kApprox, false).empty());
+  EXPECT_FALSE(
+      check_combination(VariableType::kReal, C::kOutput, V::kContinuous, Initial::kCalculated, true)
+          .empty());
+  EXPECT_TRUE(
+      check_combination(VariableType::kReal, C::kOutput, V::kContinuous, Initial::kExact, true)
+          .empty());
+  EXPECT_FALSE(
+      check_combination(VariableType::kReal, C::kOutput, V::kContinuous, Initial::kApprox, false)
+          .empty());
   // calculatedParameter: calculated or approx, never exact.
-  EXPECT_FALSE(check_combination(VariableType::kReal, C::kCalculatedParameter, V::kFixed, Initial::kExact, true).empty());
-  EXPECT_TRUE(check_combination(VariableType::kReal, C::kCalculatedParameter, V::kFixed, Initial::kApprox, true).empty());
+  EXPECT_FALSE(check_combination(VariableType::kReal, C::kCalculatedParameter, V::kFixed,
+                                 Initial::kExact, true)
+                   .empty());
+  EXPECT_TRUE(check_combination(VariableType::kReal, C::kCalculatedParameter, V::kFixed,
+                                Initial::kApprox, true)
+                  .empty());
   // The independent variable has no start.
-  EXPECT_FALSE(check_combination(VariableType::kReal, C::kIndependent, V::kContinuous, std::nullopt, true).empty());
+  EXPECT_FALSE(
+      check_combination(VariableType::kReal, C::kIndependent, V::kContinuous, std::nullopt, true)
+          .empty());
   // Only Reals are continuous.
-  EXPECT_FALSE(check_combination(VariableType::kInteger, C::kOutput, V::kContinuous, std::nullopt, false).empty());
-  EXPECT_TRUE(check_combination(VariableType::kInteger, C::kOutput, V::kDiscrete, std::nullopt, false).empty());
+  EXPECT_FALSE(
+      check_combination(VariableType::kInteger, C::kOutput, V::kContinuous, std::nullopt, false)
+          .empty());
+  EXPECT_TRUE(
+      check_combination(VariableType::kInteger, C::kOutput, V::kDiscrete, std::nullopt, false)
+          .empty());
 }
 
 TEST(VariableRules, NamesRoundTrip) {

@@ -7,10 +7,9 @@ namespace telecosim::fmi2 {
 namespace {
 
 constexpr std::array kTypeNames{"Real", "Integer", "Boolean", "String"};
-constexpr std::array kCausalityNames{"parameter", "calculatedParameter", "input",
-                                     "output",    "local",               "independent"};
-constexpr std::array kVariabilityNames{"constant", "fixed", "tunable", "discrete",
-                                       "continuous"};
+constexpr std::array kCausalityNames{"parameter", "calculatedParameter", "input", "output",
+                                     "local",     "independent"};
+constexpr std::array kVariabilityNames{"constant", "fixed", "tunable", "discrete", "continuous"};
 constexpr std::array kInitialNames{"exact", "approx", "calculated"};
 
 template <typename Enum, std::size_t N>
@@ -64,7 +63,9 @@ bool is_allowed_initial(Causality c, Variability v, Initial i) {
 
 }  // namespace
 
-std::string_view to_string(VariableType type) { return kTypeNames.at(static_cast<std::size_t>(type)); }
+std::string_view to_string(VariableType type) {
+  return kTypeNames.at(static_cast<std::size_t>(type));
+}
 std::string_view to_string(Causality causality) {
   return kCausalityNames.at(static_cast<std::size_t>(causality));
 }

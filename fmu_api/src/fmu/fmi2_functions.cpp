@@ -52,15 +52,24 @@ enum State : unsigned {
 
 const char* state_name(State s) {
   switch (s) {
-    case kInstantiated: return "instantiated";
-    case kInitializationMode: return "initializationMode";
-    case kStepComplete: return "stepComplete";
-    case kStepInProgress: return "stepInProgress";
-    case kStepFailed: return "stepFailed";
-    case kStepCanceled: return "stepCanceled";
-    case kTerminated: return "terminated";
-    case kError: return "error";
-    case kFatal: return "fatal";
+    case kInstantiated:
+      return "instantiated";
+    case kInitializationMode:
+      return "initializationMode";
+    case kStepComplete:
+      return "stepComplete";
+    case kStepInProgress:
+      return "stepInProgress";
+    case kStepFailed:
+      return "stepFailed";
+    case kStepCanceled:
+      return "stepCanceled";
+    case kTerminated:
+      return "terminated";
+    case kError:
+      return "error";
+    case kFatal:
+      return "fatal";
   }
   return "?";
 }
@@ -70,14 +79,14 @@ constexpr unsigned kAnyButFatal = kInstantiated | kInitializationMode | kStepCom
                                   kStepInProgress | kStepFailed | kStepCanceled | kTerminated |
                                   kError;
 constexpr unsigned kMaskSetDebugLogging = kAnyButFatal;
-constexpr unsigned kMaskReset = kInstantiated | kInitializationMode | kStepComplete |
-                                kStepFailed | kStepCanceled | kTerminated | kError;
+constexpr unsigned kMaskReset = kInstantiated | kInitializationMode | kStepComplete | kStepFailed |
+                                kStepCanceled | kTerminated | kError;
 constexpr unsigned kMaskSetupExperiment = kInstantiated;
 constexpr unsigned kMaskEnterInitialization = kInstantiated;
 constexpr unsigned kMaskExitInitialization = kInitializationMode;
 constexpr unsigned kMaskTerminate = kStepComplete | kStepFailed;
-constexpr unsigned kMaskGet = kInitializationMode | kStepComplete | kStepFailed | kStepCanceled |
-                              kTerminated | kError;
+constexpr unsigned kMaskGet =
+    kInitializationMode | kStepComplete | kStepFailed | kStepCanceled | kTerminated | kError;
 constexpr unsigned kMaskSet = kInstantiated | kInitializationMode | kStepComplete;
 constexpr unsigned kMaskFmuState = kInstantiated | kInitializationMode | kStepComplete |
                                    kStepFailed | kStepCanceled | kTerminated | kError;
@@ -88,9 +97,8 @@ constexpr unsigned kMaskStatus =
 constexpr unsigned kMaskInputDerivatives = kInstantiated | kInitializationMode | kStepComplete;
 constexpr unsigned kMaskOutputDerivatives =
     kStepComplete | kStepFailed | kStepCanceled | kTerminated | kError;
-constexpr unsigned kMaskDirectionalDerivative = kInitializationMode | kStepComplete |
-                                                kStepFailed | kStepCanceled | kTerminated |
-                                                kError;
+constexpr unsigned kMaskDirectionalDerivative =
+    kInitializationMode | kStepComplete | kStepFailed | kStepCanceled | kTerminated | kError;
 
 constexpr std::uint32_t kInstanceMagic = 0x54435346;  // "TCSF"
 constexpr std::uint32_t kStateMagic = 0x54435353;     // "TCSS"
@@ -126,6 +134,7 @@ class Fmi2Instance final : public LogSink {
   void attach(std::unique_ptr<Slave> slave) {
     slave_ = std::move(slave);
     slave_->log_sink_ = this;
+    for (const Variable& v : slave_->info().variables()) settable_in_.push_back(settable_states(v));
   }
 
   /// The handle given to the importer as the fmi2Component.
@@ -151,7 +160,7 @@ class Fmi2Instance final : public LogSink {
     log(fmi2Error, "logStatusError", std::string(function) + ": " + message);
   }
 
-  [[nodiscard]] bool calls_logged() const { return enabled_[category_index("logCalls")]; }
+  [[nodiscard]] bool calls_logged() const { return log_calls_; }
 
   /// Run `body` if the state allows `function`; apply "worst status wins".
   template <typename Body>
@@ -195,6 +204,7 @@ class Fmi2Instance final : public LogSink {
         set_all_categories(on);
       } else {
         enabled_[index] = on;
+        log_calls_ = enabled_[category_index("logCalls")];
       }
     }
     return status;
@@ -249,8 +259,8 @@ class Fmi2Instance final : public LogSink {
   }
 
   template <typename T>
-  fmi2Status get(const char* function, VariableType type, const fmi2ValueReference vr[],
-                 size_t n, T out[]) {
+  fmi2Status get(const char* function, VariableType type, const fmi2ValueReference vr[], size_t n,
+                 T out[]) {
     if (n > 0 && (vr == nullptr || out == nullptr)) {
       log_error(function, "vr or value is NULL with nvr > 0");
       return fmi2Error;
@@ -274,8 +284,8 @@ class Fmi2Instance final : public LogSink {
   }
 
   template <typename T>
-  fmi2Status set(const char* function, VariableType type, const fmi2ValueReference vr[],
-                 size_t n, const T values[]) {
+  fmi2Status set(const char* function, VariableType type, const fmi2ValueReference vr[], size_t n,
+                 const T values[]) {
     if (n > 0 && (vr == nullptr || values == nullptr)) {
       log_error(function, "vr or value is NULL with nvr > 0");
       return fmi2Error;
@@ -286,10 +296,10 @@ class Fmi2Instance final : public LogSink {
       const std::int32_t index = info.index_of(type, vr[i]);
       if (index < 0) return unknown_reference(function, type, vr[i]);
       const Variable& v = info.variables()[static_cast<std::size_t>(index)];
-      if (!settable(v)) {
-        log_error(function, "variable '" + v.name + "' (causality=" +
-                                std::string(to_string(v.causality)) + ", variability=" +
-                                std::string(to_string(v.variability)) +
+      if ((settable_in_[static_cast<std::size_t>(index)] & state_) == 0) {
+        log_error(function, "variable '" + v.name +
+                                "' (causality=" + std::string(to_string(v.causality)) +
+                                ", variability=" + std::string(to_string(v.variability)) +
                                 ") cannot be set in state " + state_name(state_));
         return fmi2Error;
       }
@@ -329,8 +339,8 @@ class Fmi2Instance final : public LogSink {
     }
     const double tolerance = 1e-9 * std::max(1.0, std::abs(time_s_));
     if (std::abs(t - time_s_) > tolerance) {
-      log_error(kFn, "expected currentCommunicationPoint = " + format_real(time_s_) +
-                         ", got " + format_real(t));
+      log_error(kFn, "expected currentCommunicationPoint = " + format_real(time_s_) + ", got " +
+                         format_real(t));
       return fmi2Error;
     }
     if (setup_.stop_time_s && t + h > *setup_.stop_time_s + tolerance) {
@@ -490,6 +500,7 @@ class Fmi2Instance final : public LogSink {
 
   void set_all_categories(bool on) {
     for (std::size_t i = 0; i < enabled_.size(); ++i) enabled_[i] = on;
+    log_calls_ = on;
   }
 
   fmi2Status fail(fmi2Status status) {
@@ -507,22 +518,20 @@ class Fmi2Instance final : public LogSink {
     return fmi2Error;
   }
 
-  /// FMI 2.0 section 4.2.4: which variables fmi2SetXXX may change per state.
-  [[nodiscard]] bool settable(const Variable& v) const {
-    if (v.variability == Variability::kConstant) return false;
+  /// FMI 2.0 section 4.2.4: the states in which fmi2SetXXX may change `v`.
+  [[nodiscard]] static unsigned settable_states(const Variable& v) {
+    if (v.variability == Variability::kConstant) return 0;
     const std::optional<Initial> initial = v.effective_initial();
-    switch (state_) {
-      case kInstantiated:
-        return v.causality == Causality::kInput ||
-               (initial && (*initial == Initial::kExact || *initial == Initial::kApprox));
-      case kInitializationMode:
-        return v.causality == Causality::kInput || (initial && *initial == Initial::kExact);
-      case kStepComplete:
-        return v.causality == Causality::kInput ||
-               (v.causality == Causality::kParameter && v.variability == Variability::kTunable);
-      default:
-        return false;
+    const bool input = v.causality == Causality::kInput;
+    unsigned states = 0;
+    if (input || (initial && (*initial == Initial::kExact || *initial == Initial::kApprox))) {
+      states |= kInstantiated;
     }
+    if (input || (initial && *initial == Initial::kExact)) states |= kInitializationMode;
+    if (input || (v.causality == Causality::kParameter && v.variability == Variability::kTunable)) {
+      states |= kStepComplete;
+    }
+    return states;
   }
 
   fmi2Status clamp(const char* function, const Variable& v, double& value) {
@@ -649,6 +658,8 @@ class Fmi2Instance final : public LogSink {
   fmi2CallbackLogger logger_;
   fmi2ComponentEnvironment environment_;
   std::array<bool, 7> enabled_{};
+  bool log_calls_ = false;             ///< enabled_ of logCalls, read on every call
+  std::vector<unsigned> settable_in_;  ///< per variable: states allowing fmi2SetXXX
   State state_ = kInstantiated;
   std::unique_ptr<Slave> slave_;
   ExperimentSetup setup_;
@@ -757,8 +768,7 @@ fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean loggingOn, size_t nC
 }
 
 fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fmi2Real tolerance,
-                               fmi2Real startTime, fmi2Boolean stopTimeDefined,
-                               fmi2Real stopTime) {
+                               fmi2Real startTime, fmi2Boolean stopTimeDefined, fmi2Real stopTime) {
   return fmu::call(c, "fmi2SetupExperiment", fmu::kMaskSetupExperiment, [&](Fmi2Instance& i) {
     return i.setup_experiment(toleranceDefined != 0, tolerance, startTime, stopTimeDefined != 0,
                               stopTime);
@@ -860,17 +870,16 @@ fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate FMUstate, si
                    [&](Fmi2Instance& i) { return i.serialized_size(FMUstate, size); });
 }
 
-fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate FMUstate,
-                                 fmi2Byte serializedState[], size_t size) {
+fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate FMUstate, fmi2Byte serializedState[],
+                                 size_t size) {
   return fmu::call(c, "fmi2SerializeFMUstate", fmu::kMaskFmuState,
                    [&](Fmi2Instance& i) { return i.serialize(FMUstate, serializedState, size); });
 }
 
-fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte serializedState[],
-                                   size_t size, fmi2FMUstate* FMUstate) {
-  return fmu::call(c, "fmi2DeSerializeFMUstate", fmu::kMaskFmuState, [&](Fmi2Instance& i) {
-    return i.deserialize(serializedState, size, FMUstate);
-  });
+fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte serializedState[], size_t size,
+                                   fmi2FMUstate* FMUstate) {
+  return fmu::call(c, "fmi2DeSerializeFMUstate", fmu::kMaskFmuState,
+                   [&](Fmi2Instance& i) { return i.deserialize(serializedState, size, FMUstate); });
 }
 
 fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReference[], size_t,
@@ -885,20 +894,18 @@ fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReferenc
 
 fmi2Status fmi2SetRealInputDerivatives(fmi2Component c, const fmi2ValueReference[], size_t,
                                        const fmi2Integer[], const fmi2Real[]) {
-  return fmu::call(c, "fmi2SetRealInputDerivatives", fmu::kMaskInputDerivatives,
-                   [](Fmi2Instance& i) {
-                     return i.not_supported("fmi2SetRealInputDerivatives",
-                                            "canInterpolateInputs=false");
-                   });
+  return fmu::call(
+      c, "fmi2SetRealInputDerivatives", fmu::kMaskInputDerivatives, [](Fmi2Instance& i) {
+        return i.not_supported("fmi2SetRealInputDerivatives", "canInterpolateInputs=false");
+      });
 }
 
 fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReference[], size_t,
                                         const fmi2Integer[], fmi2Real[]) {
-  return fmu::call(c, "fmi2GetRealOutputDerivatives", fmu::kMaskOutputDerivatives,
-                   [](Fmi2Instance& i) {
-                     return i.not_supported("fmi2GetRealOutputDerivatives",
-                                            "maxOutputDerivativeOrder=0");
-                   });
+  return fmu::call(
+      c, "fmi2GetRealOutputDerivatives", fmu::kMaskOutputDerivatives, [](Fmi2Instance& i) {
+        return i.not_supported("fmi2GetRealOutputDerivatives", "maxOutputDerivativeOrder=0");
+      });
 }
 
 fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint,
@@ -912,8 +919,7 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint,
 fmi2Status fmi2CancelStep(fmi2Component c) {
   // Steps are synchronous (canRunAsynchronuously=false): never in progress,
   // so every call is outside the allowed state and logged as such.
-  return fmu::call(c, "fmi2CancelStep", fmu::kMaskCancelStep,
-                   [](Fmi2Instance&) { return fmi2OK; });
+  return fmu::call(c, "fmi2CancelStep", fmu::kMaskCancelStep, [](Fmi2Instance&) { return fmi2OK; });
 }
 
 fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind s, fmi2Status*) {
@@ -942,9 +948,8 @@ fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind s, fmi2Boo
 }
 
 fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind s, fmi2String*) {
-  return fmu::call(c, "fmi2GetStringStatus", fmu::kMaskStatus, [&](Fmi2Instance& i) {
-    return i.unsupported_status("fmi2GetStringStatus", s);
-  });
+  return fmu::call(c, "fmi2GetStringStatus", fmu::kMaskStatus,
+                   [&](Fmi2Instance& i) { return i.unsupported_status("fmi2GetStringStatus", s); });
 }
 
 }  // extern "C"

@@ -86,8 +86,7 @@ void add_unit_definitions(pugi::xml_node root, const ModelDefinition& definition
       pugi::xml_node base = node.append_child("BaseUnit");
       for (std::size_t i = 0; i < kBaseUnitAttributes.size(); ++i) {
         if (known.exponents[i] != 0) {
-          base.append_attribute(std::string(kBaseUnitAttributes[i]).c_str()) =
-              known.exponents[i];
+          base.append_attribute(std::string(kBaseUnitAttributes[i]).c_str()) = known.exponents[i];
         }
       }
     }
@@ -129,8 +128,7 @@ std::string write_model_description(const ModelDefinition& d, std::string_view g
   add_bool(cs, "canInterpolateInputs", false);
   cs.append_attribute("maxOutputDerivativeOrder") = 0;
   add_bool(cs, "canRunAsynchronuously", false);  // the standard's spelling
-  add_bool(cs, "canBeInstantiatedOnlyOncePerProcess",
-           c.can_be_instantiated_only_once_per_process);
+  add_bool(cs, "canBeInstantiatedOnlyOncePerProcess", c.can_be_instantiated_only_once_per_process);
   // Instances are C++ objects; the importer's allocator callbacks are not used.
   add_bool(cs, "canNotUseMemoryManagementFunctions", true);
   add_bool(cs, "canGetAndSetFMUstate", c.can_get_and_set_fmu_state);
@@ -158,7 +156,8 @@ std::string write_model_description(const ModelDefinition& d, std::string_view g
   std::vector<std::size_t> initial_unknowns;
   for (std::size_t i = 0; i < d.variables.size(); ++i) {
     const Variable& v = d.variables[i];
-    vars.append_child(pugi::node_comment).set_value((" index " + std::to_string(i + 1) + " ").c_str());
+    vars.append_child(pugi::node_comment)
+        .set_value((" index " + std::to_string(i + 1) + " ").c_str());
     pugi::xml_node sv = vars.append_child("ScalarVariable");
     sv.append_attribute("name") = v.name.c_str();
     sv.append_attribute("valueReference") = v.value_reference;

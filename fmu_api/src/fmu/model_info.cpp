@@ -81,11 +81,11 @@ std::vector<std::string> validate(const ModelDefinition& d) {
     const auto [it, inserted] = by_vr.emplace(std::pair{v.type, v.value_reference}, v.name);
     if (!inserted) {
       problems.push_back(who + std::string(to_string(v.type)) + " value reference " +
-                         std::to_string(v.value_reference) + " is already used by '" +
-                         it->second + "'");
+                         std::to_string(v.value_reference) + " is already used by '" + it->second +
+                         "'");
     }
-    if (const std::string reason = fmi2::check_combination(
-            v.type, v.causality, v.variability, v.initial, v.has_start());
+    if (const std::string reason =
+            fmi2::check_combination(v.type, v.causality, v.variability, v.initial, v.has_start());
         !reason.empty()) {
       problems.push_back(who + reason);
     }
@@ -189,8 +189,9 @@ Variable string_parameter(std::string name, fmi2ValueReference vr, std::string s
 
 const std::vector<std::string>& ModelInfo::log_categories() {
   static const std::vector<std::string> categories{
-      "logEvents",      "logStatusWarning", "logStatusDiscard", "logStatusError",
-      "logStatusFatal", "logCalls",         "logAll"};
+      "logEvents",      "logStatusWarning", "logStatusDiscard",
+      "logStatusError", "logStatusFatal",   "logCalls",
+      "logAll"};
   return categories;
 }
 

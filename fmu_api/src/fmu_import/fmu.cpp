@@ -62,7 +62,8 @@ void unzip(const fs::path& archive, const fs::path& into) {
       throw FmuError(archive.string() + ": entry '" + name + "' would be written outside the FMU");
     }
     total += st.size;
-    if (total > kMaxUnpackedBytes) throw FmuError(archive.string() + ": unpacks to more than 4 GiB");
+    if (total > kMaxUnpackedBytes)
+      throw FmuError(archive.string() + ": unpacks to more than 4 GiB");
     const fs::path target = into / name;
     if (name.back() == '/') {
       fs::create_directories(target);

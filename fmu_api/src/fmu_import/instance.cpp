@@ -13,8 +13,8 @@ namespace {
 
 void require_sizes(std::size_t nvr, std::size_t nvalues, const char* function) {
   if (nvr != nvalues) {
-    throw FmuError(std::string(function) + ": " + std::to_string(nvr) +
-                   " value references but " + std::to_string(nvalues) + " values");
+    throw FmuError(std::string(function) + ": " + std::to_string(nvr) + " value references but " +
+                   std::to_string(nvalues) + " values");
   }
 }
 
@@ -32,8 +32,8 @@ Instance::Instance(std::shared_ptr<const Fmu> fmu, std::string instance_name,
       &callbacks_, fmi2False, options_.logging_on ? fmi2True : fmi2False);
   if (component_ == nullptr) {
     const std::string why = last_problem();
-    throw FmuError(fmu_->source().string() + ": fmi2Instantiate of '" + name_ +
-                   "' failed" + (why.empty() ? std::string() : ": " + why));
+    throw FmuError(fmu_->source().string() + ": fmi2Instantiate of '" + name_ + "' failed" +
+                   (why.empty() ? std::string() : ": " + why));
   }
 }
 
@@ -113,18 +113,14 @@ void Instance::reset() {
   failed_ = false;
 }
 
-void Instance::get_reals(std::span<const fmi2ValueReference> vr,
-                         std::span<fmi2Real> values) const {
+void Instance::get_reals(std::span<const fmi2ValueReference> vr, std::span<fmi2Real> values) const {
   require_sizes(vr.size(), values.size(), "fmi2GetReal");
-  check(fmu_->functions().get_real(component_, vr.data(), vr.size(), values.data()),
-        "fmi2GetReal");
+  check(fmu_->functions().get_real(component_, vr.data(), vr.size(), values.data()), "fmi2GetReal");
 }
 
-void Instance::set_reals(std::span<const fmi2ValueReference> vr,
-                         std::span<const fmi2Real> values) {
+void Instance::set_reals(std::span<const fmi2ValueReference> vr, std::span<const fmi2Real> values) {
   require_sizes(vr.size(), values.size(), "fmi2SetReal");
-  check(fmu_->functions().set_real(component_, vr.data(), vr.size(), values.data()),
-        "fmi2SetReal");
+  check(fmu_->functions().set_real(component_, vr.data(), vr.size(), values.data()), "fmi2SetReal");
 }
 
 void Instance::get_integers(std::span<const fmi2ValueReference> vr,
@@ -198,8 +194,8 @@ void Instance::set_string(fmi2ValueReference vr, const std::string& value) {
 fmi2ValueReference Instance::value_reference(std::string_view name, VariableType type) const {
   const ScalarVariable* v = description().find(name);
   if (v == nullptr) {
-    throw FmuError("FMU '" + description().model_name + "' has no variable '" +
-                   std::string(name) + "'");
+    throw FmuError("FMU '" + description().model_name + "' has no variable '" + std::string(name) +
+                   "'");
   }
   if (v->type != type) {
     throw FmuError("variable '" + std::string(name) + "' of FMU '" + description().model_name +
@@ -233,7 +229,8 @@ void Instance::set_state(const FmuState& state) {
   if (f.set_fmu_state == nullptr) {
     throw FmuError("FMU '" + description().model_name + "' cannot get and set its state");
   }
-  if (state.owner_ != this) throw FmuError("fmi2SetFMUstate: the state belongs to another instance");
+  if (state.owner_ != this)
+    throw FmuError("fmi2SetFMUstate: the state belongs to another instance");
   check(f.set_fmu_state(component_, state.state_), "fmi2SetFMUstate");
   failed_ = false;  // a restored state is a good state (FMI 2.0, fmi2Error)
 }
@@ -244,8 +241,7 @@ std::vector<fmi2Byte> Instance::serialize(const FmuState& state) const {
     throw FmuError("FMU '" + description().model_name + "' cannot serialize its state");
   }
   std::size_t size = 0;
-  check(f.serialized_fmu_state_size(component_, state.state_, &size),
-        "fmi2SerializedFMUstateSize");
+  check(f.serialized_fmu_state_size(component_, state.state_, &size), "fmi2SerializedFMUstateSize");
   std::vector<fmi2Byte> bytes(size);
   check(f.serialize_fmu_state(component_, state.state_, bytes.data(), bytes.size()),
         "fmi2SerializeFMUstate");

@@ -76,8 +76,8 @@ class Parser {
     errno = 0;
     const unsigned long long value = std::strtoull(text.c_str(), &end, 10);
     if (text.empty() || *end != '\0' || errno == ERANGE || text[0] == '-') {
-      fail(node, std::string("attribute '") + name + "' is not an unsigned integer: '" + text +
-                     "'");
+      fail(node,
+           std::string("attribute '") + name + "' is not an unsigned integer: '" + text + "'");
     }
     return value;
   }
@@ -220,8 +220,7 @@ std::vector<std::string> check_model_description(const ModelDescription& md) {
   std::set<std::size_t> expected_initial_unknowns;
   for (std::size_t i = 0; i < md.variables.size(); ++i) {
     const ScalarVariable& v = md.variables[i];
-    const std::string who =
-        "line " + std::to_string(v.line) + ": variable '" + v.name + "': ";
+    const std::string who = "line " + std::to_string(v.line) + ": variable '" + v.name + "': ";
     if (!names.emplace(v.name, i).second) problems.push_back(who + "duplicate name");
     const auto [it, fresh] = references.emplace(std::pair{v.type, v.value_reference}, v.name);
     if (!fresh) {
@@ -256,17 +255,15 @@ std::vector<std::string> check_model_description(const ModelDescription& md) {
     const std::set<std::size_t> listed(list.begin(), list.end());
     for (std::size_t index : required) {
       if (!listed.contains(index)) {
-        problems.push_back(std::string(element) + ": variable '" +
-                           md.variables[index - 1].name + "' (index " + std::to_string(index) +
-                           ") must be listed");
+        problems.push_back(std::string(element) + ": variable '" + md.variables[index - 1].name +
+                           "' (index " + std::to_string(index) + ") must be listed");
       }
     }
     if (!exact) return;
     for (std::size_t index : listed) {
       if (!required.contains(index) && index >= 1 && index <= md.variables.size()) {
-        problems.push_back(std::string(element) + ": variable '" +
-                           md.variables[index - 1].name + "' (index " + std::to_string(index) +
-                           ") is not an output");
+        problems.push_back(std::string(element) + ": variable '" + md.variables[index - 1].name +
+                           "' (index " + std::to_string(index) + ") is not an output");
       }
     }
   };

@@ -54,8 +54,7 @@ enum class Initial : std::uint8_t { kExact, kApprox, kCalculated };
 /// The `initial` the standard implies when the attribute is omitted, or
 /// std::nullopt where `initial` is not allowed at all.
 /// @pre the causality/variability pair is legal (see check_combination).
-[[nodiscard]] std::optional<Initial> default_initial(Causality causality,
-                                                     Variability variability);
+[[nodiscard]] std::optional<Initial> default_initial(Causality causality, Variability variability);
 
 /// Check one variable's attributes against the standard's tables.
 /// @param initial the attribute as written (std::nullopt = omitted).
@@ -63,13 +62,13 @@ enum class Initial : std::uint8_t { kExact, kApprox, kCalculated };
 /// @return an empty string if legal, otherwise the reason, phrased so that it
 ///         can follow "variable 'x': ".
 [[nodiscard]] std::string check_combination(VariableType type, Causality causality,
-                                            Variability variability,
-                                            std::optional<Initial> initial,
+                                            Variability variability, std::optional<Initial> initial,
                                             bool has_start);
 
 /// The effective `initial`: as written, else the default of the table.
-[[nodiscard]] inline std::optional<Initial> effective_initial(
-    Causality causality, Variability variability, std::optional<Initial> initial) {
+[[nodiscard]] inline std::optional<Initial> effective_initial(Causality causality,
+                                                              Variability variability,
+                                                              std::optional<Initial> initial) {
   return initial ? initial : default_initial(causality, variability);
 }
 

@@ -64,8 +64,8 @@ struct Variable {
                                      std::string description);
 [[nodiscard]] Variable boolean_output(std::string name, fmi2ValueReference vr,
                                       std::string description);
-[[nodiscard]] Variable string_parameter(std::string name, fmi2ValueReference vr,
-                                        std::string start, std::string description);
+[[nodiscard]] Variable string_parameter(std::string name, fmi2ValueReference vr, std::string start,
+                                        std::string description);
 
 /// Honest capability flags of the CoSimulation element.
 struct CoSimulationCapabilities {

@@ -21,7 +21,7 @@ class StateWriter {
   explicit StateWriter(std::vector<std::byte>& out) : out_(out) {}
 
   template <typename T>
-    requires std::is_trivially_copyable_v<T>
+  requires std::is_trivially_copyable_v<T>
   void write(const T& value) {
     const auto* p = reinterpret_cast<const std::byte*>(&value);
     out_.insert(out_.end(), p, p + sizeof(T));
@@ -34,7 +34,7 @@ class StateWriter {
   }
 
   template <typename T>
-    requires std::is_trivially_copyable_v<T>
+  requires std::is_trivially_copyable_v<T>
   void write_vector(const std::vector<T>& values) {
     write<std::uint64_t>(values.size());
     const auto* p = reinterpret_cast<const std::byte*>(values.data());
@@ -53,7 +53,7 @@ class StateReader {
   explicit StateReader(std::span<const std::byte> data) : data_(data) {}
 
   template <typename T>
-    requires std::is_trivially_copyable_v<T>
+  requires std::is_trivially_copyable_v<T>
   [[nodiscard]] T read() {
     T value;
     std::memcpy(&value, take(sizeof(T)), sizeof(T));
@@ -67,7 +67,7 @@ class StateReader {
   }
 
   template <typename T>
-    requires std::is_trivially_copyable_v<T>
+  requires std::is_trivially_copyable_v<T>
   [[nodiscard]] std::vector<T> read_vector() {
     const auto size = read<std::uint64_t>();
     if (size > remaining() / sizeof(T)) throw std::runtime_error("serialized state is truncated");

@@ -63,8 +63,7 @@ class Instance {
  public:
   /// fmi2Instantiate with the FMU's GUID and resource location.
   /// @throws FmuError with the FMU's logged reason if it returns NULL.
-  Instance(std::shared_ptr<const Fmu> fmu, std::string instance_name,
-           InstanceOptions options = {});
+  Instance(std::shared_ptr<const Fmu> fmu, std::string instance_name, InstanceOptions options = {});
   Instance(const Instance&) = delete;
   Instance& operator=(const Instance&) = delete;
   ~Instance();
@@ -102,8 +101,7 @@ class Instance {
 
   /// Value reference of the variable `name`, checking its type.
   /// @throws FmuError naming the variable and the FMU if absent or of another type.
-  [[nodiscard]] fmi2ValueReference value_reference(std::string_view name,
-                                                   VariableType type) const;
+  [[nodiscard]] fmi2ValueReference value_reference(std::string_view name, VariableType type) const;
   [[nodiscard]] double get_real(std::string_view name) const;
   void set_real(std::string_view name, double value);
 
