@@ -30,8 +30,9 @@ class CApiHarness {
     if (c != nullptr) f().free_instance(c);
   }
 
-  [[nodiscard]] fmi2Component make(const char* name, const char* guid, bool logging = false) {
-    const std::string uri = fmu::path_to_file_uri(fmu_->resources_directory());
+  [[nodiscard]] fmi2Component make(const char* name, const char* guid, bool logging = false,
+                                   std::string uri = "") {
+    if (uri.empty()) uri = fmu::path_to_file_uri(fmu_->resources_directory());
     return f().instantiate(name, fmi2CoSimulation, guid, uri.c_str(), &callbacks_, fmi2False,
                            logging ? fmi2True : fmi2False);
   }

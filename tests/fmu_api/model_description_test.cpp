@@ -30,15 +30,16 @@ TEST(GeneratedModelDescription, ParsesAndSatisfiesTheStructuralRules) {
 
 TEST(GeneratedModelDescription, OutputsAndInitialUnknownsAreTheOnesOfTheTable) {
   const ModelDescription md = read_model_description(kProbeXml);
-  // By hand from probe.cpp: y.0..y.31, time, integral (calculated) and
-  // count, flag (exact) are outputs; `calculated` is a calculatedParameter.
+  // By hand from probe.cpp: y.0..y.31, time, integral, resource_directory
+  // (calculated) and count, flag (exact) are outputs; `calculated` is a
+  // calculatedParameter.
   std::set<std::string> outputs;
   for (std::size_t index : md.outputs) outputs.insert(md.variables.at(index - 1).name);
-  EXPECT_EQ(outputs.size(), 36u);
+  EXPECT_EQ(outputs.size(), 37u);
   EXPECT_TRUE(outputs.contains("y.31") && outputs.contains("count") && outputs.contains("flag"));
   std::set<std::string> initial;
   for (std::size_t index : md.initial_unknowns) initial.insert(md.variables.at(index - 1).name);
-  EXPECT_EQ(initial.size(), 32u + 3u);  // y.*, time, integral, calculated
+  EXPECT_EQ(initial.size(), 32u + 4u);  // y.*, time, integral, resource_directory, calculated
   EXPECT_TRUE(initial.contains("calculated"));
   EXPECT_FALSE(initial.contains("count"));  // initial="exact" outputs are known
 }

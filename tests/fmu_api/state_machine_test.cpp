@@ -253,6 +253,19 @@ TEST(Instantiate, WrongTypeEmptyNameAndBadResourceUriGiveNull) {
   EXPECT_EQ(h.f().instantiate("x", fmi2CoSimulation, guid.c_str(), "", nullptr, 0, 0), nullptr);
 }
 
+TEST(Instantiate, TheComponentReceivesTheDecodedResourcePath) {
+  CApiHarness h(TELECOSIM_PROBE_FMU, false);
+  h.c = h.make("x", h.fmu().description().guid.c_str(), false,
+               "file:///opt/my%20fmus/caf%C3%A9/resources");
+  ASSERT_NE(h.c, nullptr) << h.all_messages();
+  ASSERT_EQ(h.f().setup_experiment(h.c, fmi2False, 0, 0.0, fmi2False, 0), fmi2OK);
+  ASSERT_EQ(h.f().enter_initialization_mode(h.c), fmi2OK);
+  const fmi2ValueReference vr = h.vr("resource_directory");
+  fmi2String path = nullptr;
+  ASSERT_EQ(h.f().get_string(h.c, &vr, 1, &path), fmi2OK);
+  EXPECT_STREQ(path, "/opt/my fmus/caf\xC3\xA9/resources");
+}
+
 TEST(Instantiate, TwoInstancesAreIndependent) {
   CApiHarness h(TELECOSIM_PROBE_FMU);
   fmi2Component other = h.make("other", h.fmu().description().guid.c_str());
