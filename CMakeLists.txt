@@ -36,6 +36,7 @@ find_package(libzip CONFIG REQUIRED)
 enable_testing()
 
 add_subdirectory(fmu_api)
+add_subdirectory(controller)
 add_subdirectory(examples)
 
 if(TELECOSIM_BUILD_TESTS)

@@ -36,3 +36,9 @@ telecosim_add_test(fmu_api_test
 target_compile_definitions(fmu_api_test PRIVATE
   TELECOSIM_C_OSCILLATOR_NO_DO_STEP_SO="$<TARGET_FILE:c_oscillator_no_do_step>")
 add_dependencies(fmu_api_test c_oscillator_no_do_step)
+
+telecosim_add_test(controller_test
+  SOURCES
+    controller/fractional_weights_test.cpp
+    controller/fractional_operator_test.cpp
+  LINK_LIBRARIES telecosim::controller)

@@ -1,0 +1,16 @@
+# Controller cores (no FMI inside) and their FMUs.
+find_package(Eigen3 CONFIG REQUIRED)
+find_package(yaml-cpp CONFIG REQUIRED)
+
+add_library(telecosim_controller STATIC
+  src/fractional_weights.cpp
+  src/convolution_operator.cpp
+  src/oustaloup_filter.cpp
+  src/fractional_operator.cpp
+  src/loop_settings.cpp
+  src/pid.cpp
+  src/fopid_p.cpp)
+add_library(telecosim::controller ALIAS telecosim_controller)
+target_include_directories(telecosim_controller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(telecosim_controller PUBLIC Eigen3::Eigen)
+telecosim_warnings(telecosim_controller)
