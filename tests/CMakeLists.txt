@@ -41,4 +41,7 @@ telecosim_add_test(controller_test
   SOURCES
     controller/fractional_weights_test.cpp
     controller/fractional_operator_test.cpp
+    controller/pid_test.cpp
+    controller/fopid_p_test.cpp
+    controller/closed_loop_test.cpp
   LINK_LIBRARIES telecosim::controller)

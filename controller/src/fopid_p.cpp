@@ -78,7 +78,8 @@ double FopidP::update(double error, double measurement) {
   started_ = true;
 
   // Integral path: fractional residual, then exact trapezoidal integrators.
-  if (first) integral_residual_.reset(error);
+  // The integral starts now: its residual has an empty (zero) past.
+  if (first) integral_residual_.reset(0.0);
   const double last_integrator_before = first ? 0.0 : integrator_state_.back();
   double x = integral_residual_.update(error);
   for (std::size_t i = 0; i < integrator_state_.size(); ++i) {

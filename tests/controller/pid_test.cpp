@@ -1,0 +1,137 @@
+// The PID of eqs. 6-10 against hand-computed sequences and the fixed points
+// the equations imply.
+#include "telecosim/controller/pid.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace telecosim::controller {
+namespace {
+
+LoopSettings wide(double h = 0.01) {
+  return {.sample_period_s = h, .output_min = -1e9, .output_max = 1e9};
+}
+
+TEST(Pid, TrapezoidalIntegralIsExactOnARamp) {
+  Pid pid({.kp = 0, .ki = 2.0, .kd = 0}, wide());
+  const double a = 0.7;
+  for (int n = 0; n <= 500; ++n) {
+    const double t = n * 0.01;
+    const double u = pid.update(a * t);
+    ASSERT_NEAR(u, 2.0 * a * t * t / 2, 1e-12) << n;  // K_i * integral of a t
+  }
+}
+
+TEST(Pid, FilteredDerivativeOfARampIsSampleExact) {
+  const double h = 0.01;
+  LoopSettings s = wide(h);
+  s.derivative_filter_time_constant_s = 0.05;
+  const double alpha = 0.05 / (0.05 + h);
+  Pid pid({.kp = 0, .ki = 0, .kd = 1.5}, s);
+  const double a = -2.0;
+  for (int n = 0; n <= 300; ++n) {
+    const double u = pid.update(a * n * h);
+    ASSERT_NEAR(u, 1.5 * a * (1 - std::pow(alpha, n)), 1e-12) << n;
+  }
+}
+
+TEST(Pid, OutputNeverLeavesItsLimits) {
+  LoopSettings s;
+  s.output_min = -0.4;
+  s.output_max = 0.9;
+  Pid pid({.kp = 3, .ki = 10, .kd = 0.5}, s);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> e(-5, 5);
+  for (int n = 0; n < 10000; ++n) {
+    const double u = pid.update(e(rng));
+    ASSERT_GE(u, -0.4);
+    ASSERT_LE(u, 0.9);
+    ASSERT_EQ(pid.terms().saturated, pid.terms().unsaturated != u);
+  }
+}
+
+TEST(Pid, BackCalculationSettlesWhereEq10Says) {
+  // Constant e with the output saturated: I_n stops moving when
+  // K_i h e + K_aw h (u_max - u) = 0, i.e. u = u_max + K_i e / K_aw.
+  LoopSettings s;  // limits +-1, K_aw = 5 1/s
+  Pid pid({.kp = 1, .ki = 3, .kd = 0}, s);
+  for (int n = 0; n < 5000; ++n) (void)pid.update(1.0);
+  EXPECT_NEAR(pid.terms().unsaturated, 1.0 + 3.0 * 1.0 / 5.0, 1e-9);
+  EXPECT_EQ(pid.terms().output, 1.0);
+  // Without anti-windup the integral just keeps growing: 3 * 50 s.
+  s.anti_windup = AntiWindup::kNone;
+  Pid windup({.kp = 1, .ki = 3, .kd = 0}, s);
+  for (int n = 0; n <= 5000; ++n) (void)windup.update(1.0);
+  EXPECT_NEAR(windup.terms().integral, 3.0 * 50.0, 1e-9);
+}
+
+TEST(Pid, ConditionalIntegrationFreezesWhileSaturated) {
+  LoopSettings s;
+  s.anti_windup = AntiWindup::kConditionalIntegration;
+  // K_p e alone saturates: the integral never starts.
+  Pid saturated({.kp = 2, .ki = 2, .kd = 0}, s);
+  for (int n = 0; n < 200; ++n) {
+    EXPECT_EQ(saturated.update(1.0), 1.0);
+    ASSERT_EQ(saturated.terms().integral, 0.0) << n;
+  }
+  // Integration resumes as soon as the error drives out of saturation (the
+  // first trapezoid across the jump from +1 to -1 averages to zero).
+  (void)saturated.update(-1.0);
+  (void)saturated.update(-1.0);
+  EXPECT_LT(saturated.terms().integral, 0.0);
+  // K_p e = 0.5: the integral climbs to the limit and stops there, where
+  // plain integration would reach K_i t = 4.
+  Pid edge({.kp = 0.5, .ki = 2, .kd = 0}, s);
+  for (int n = 0; n <= 200; ++n) (void)edge.update(1.0);
+  EXPECT_LE(edge.terms().integral, 0.5 + 1e-12);
+  EXPECT_GT(edge.terms().integral, 0.5 - 2 * 0.01);
+}
+
+TEST(Pid, DerivativeOnMeasurementIgnoresSetPointSteps) {
+  LoopSettings s = wide();
+  s.derivative_on_measurement = true;
+  Pid pid({.kp = 0, .ki = 0, .kd = 1}, s);
+  (void)pid.update(0.0, 0.0);
+  EXPECT_EQ(pid.update(1.0, 0.0), 0.0);  // reference step, measurement still
+  s.derivative_on_measurement = false;
+  Pid kick({.kp = 0, .ki = 0, .kd = 1}, s);
+  (void)kick.update(0.0);
+  EXPECT_GT(kick.update(1.0), 10.0);
+}
+
+TEST(Pid, FirstSampleHasNoKickAndNoIntegral) {
+  Pid pid({.kp = 2, .ki = 5, .kd = 3}, wide(0.001));
+  EXPECT_EQ(pid.update(0.3), 2 * 0.3);
+}
+
+TEST(Pid, BadSettingsAreRejectedWithReasons) {
+  LoopSettings s;
+  s.derivative_filter_time_constant_s = -1;
+  s.output_min = 2;
+  try {
+    Pid pid({}, s);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("derivative_filter_time_constant_s must be >= 0 (got -1)"));
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("output_min 2 must be < output_max 1"));
+  }
+  EXPECT_THROW(Pid({.kp = -1}, LoopSettings{}), std::invalid_argument);
+  EXPECT_THROW((void)parse_anti_windup("clamp"), std::invalid_argument);
+  EXPECT_EQ(parse_anti_windup("conditional_integration"), AntiWindup::kConditionalIntegration);
+}
+
+TEST(Pid, StateRoundTripReplays) {
+  Pid a({.kp = 1, .ki = 3, .kd = 0.0737}, LoopSettings{});
+  for (int n = 0; n < 50; ++n) (void)a.update(std::sin(n * 0.1));
+  std::vector<double> state;
+  a.save_state(state);
+  Pid b({.kp = 1, .ki = 3, .kd = 0.0737}, LoopSettings{});
+  EXPECT_EQ(b.load_state(state), state.size());
+  for (int n = 50; n < 100; ++n) ASSERT_EQ(a.update(std::sin(n * 0.1)), b.update(std::sin(n * 0.1)));
+}
+
+}  // namespace
+}  // namespace telecosim::controller
