@@ -77,10 +77,10 @@ TEST(Pid, ConditionalIntegrationFreezesWhileSaturated) {
     EXPECT_EQ(saturated.update(1.0), 1.0);
     ASSERT_EQ(saturated.terms().integral, 0.0) << n;
   }
-  // Integration resumes as soon as the error drives out of saturation (the
-  // first trapezoid across the jump from +1 to -1 averages to zero).
-  (void)saturated.update(-1.0);
-  (void)saturated.update(-1.0);
+  // Integration resumes as soon as the output leaves saturation.
+  (void)saturated.update(-0.2);
+  (void)saturated.update(-0.2);
+  EXPECT_FALSE(saturated.terms().saturated);
   EXPECT_LT(saturated.terms().integral, 0.0);
   // K_p e = 0.5: the integral climbs to the limit and stops there, where
   // plain integration would reach K_i t = 4.
