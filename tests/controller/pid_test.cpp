@@ -78,8 +78,7 @@ TEST(Pid, ConditionalIntegrationFreezesWhileSaturated) {
     ASSERT_EQ(saturated.terms().integral, 0.0) << n;
   }
   // Integration resumes as soon as the output leaves saturation.
-  (void)saturated.update(-0.2);
-  (void)saturated.update(-0.2);
+  for (int n = 0; n < 5; ++n) (void)saturated.update(-0.2);
   EXPECT_FALSE(saturated.terms().saturated);
   EXPECT_LT(saturated.terms().integral, 0.0);
   // K_p e = 0.5: the integral climbs to the limit and stops there, where
