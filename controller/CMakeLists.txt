@@ -9,8 +9,12 @@ add_library(telecosim_controller STATIC
   src/fractional_operator.cpp
   src/loop_settings.cpp
   src/pid.cpp
-  src/fopid_p.cpp)
+  src/fopid_p.cpp
+  src/trajectory.cpp
+  src/reference_signal.cpp
+  src/joint_follower.cpp
+  src/controller_config.cpp)
 add_library(telecosim::controller ALIAS telecosim_controller)
 target_include_directories(telecosim_controller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(telecosim_controller PUBLIC Eigen3::Eigen)
+target_link_libraries(telecosim_controller PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
 telecosim_warnings(telecosim_controller)

@@ -44,4 +44,7 @@ telecosim_add_test(controller_test
     controller/pid_test.cpp
     controller/fopid_p_test.cpp
     controller/closed_loop_test.cpp
+    controller/joint_follower_test.cpp
+    controller/trajectory_test.cpp
+    controller/controller_config_test.cpp
   LINK_LIBRARIES telecosim::controller)

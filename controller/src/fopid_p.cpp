@@ -31,8 +31,8 @@ std::string FopidGains::validate() const {
                       std::isfinite(lambda) && std::isfinite(mu) && std::isfinite(kpred);
   if (!finite || kp < 0 || ki < 0 || kd < 0 || kpred < 0) {
     std::snprintf(buffer, sizeof buffer,
-                  "FOPID-P gains must be finite and >= 0 (kp=%g ki=%g kd=%g kpred=%g)", kp, ki,
-                  kd, kpred);
+                  "FOPID-P gains must be finite and >= 0 (kp=%g ki=%g kd=%g kpred=%g)", kp, ki, kd,
+                  kpred);
     return buffer;
   }
   if (!(lambda > 0) || !(mu > 0) || lambda > 8 || mu > 8) {
@@ -118,8 +118,7 @@ double FopidP::update(double error, double measurement) {
   switch (settings_.anti_windup) {
     case AntiWindup::kBackCalculation:
       if (gains_.ki > 0) {
-        integrator_state_.back() +=
-            settings_.anti_windup_gain_per_s * h * (u_sat - u) / gains_.ki;
+        integrator_state_.back() += settings_.anti_windup_gain_per_s * h * (u_sat - u) / gains_.ki;
       }
       break;
     case AntiWindup::kConditionalIntegration:

@@ -7,8 +7,7 @@
 namespace telecosim::controller {
 namespace {
 
-constexpr std::array<std::string_view, 3> kMethodNames{"grunwald_letnikov", "lubich2",
-                                                        "oustaloup"};
+constexpr std::array<std::string_view, 3> kMethodNames{"grunwald_letnikov", "lubich2", "oustaloup"};
 
 }  // namespace
 

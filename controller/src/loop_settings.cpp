@@ -1,16 +1,16 @@
 #include "telecosim/controller/loop_settings.hpp"
 
 #include <array>
-#include <cstdio>
-#include <string>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
+#include <string>
 
 namespace telecosim::controller {
 namespace {
 
 constexpr std::array<std::string_view, 3> kAntiWindupNames{"none", "back_calculation",
-                                                            "conditional_integration"};
+                                                           "conditional_integration"};
 
 std::string number(double v) {
   char buffer[32];

@@ -23,8 +23,8 @@ Pid::Pid(const PidGains& gains, const LoopSettings& settings) : settings_(settin
     throw std::invalid_argument("PID settings: " + why);
   }
   set_gains(gains);
-  derivative_filter_ = FirstOrderFilter(settings.derivative_filter_time_constant_s,
-                                        settings.sample_period_s);
+  derivative_filter_ =
+      FirstOrderFilter(settings.derivative_filter_time_constant_s, settings.sample_period_s);
 }
 
 void Pid::set_gains(const PidGains& gains) {

@@ -10,8 +10,8 @@ namespace telecosim::controller {
 namespace {
 
 TEST(FopidP, IntegerOrdersWithoutPredictionReproduceThePid) {
-  for (AntiWindup strategy : {AntiWindup::kBackCalculation, AntiWindup::kConditionalIntegration,
-                              AntiWindup::kNone}) {
+  for (AntiWindup strategy :
+       {AntiWindup::kBackCalculation, AntiWindup::kConditionalIntegration, AntiWindup::kNone}) {
     LoopSettings s;
     s.anti_windup = strategy;
     s.output_min = -0.5;

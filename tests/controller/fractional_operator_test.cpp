@@ -73,8 +73,7 @@ TEST(FractionalOperator, Lubich2ConvergesWithOrderTwoOnSmoothSignals) {
   // t^2 qualifies.
   for (const Case& c : cases()) {
     if (std::string(c.name).find("t^2") == std::string::npos) continue;
-    EXPECT_NEAR(observed_order(c.q, FractionalMethod::kLubich2, c.f, c.exact), 2.0, 0.15)
-        << c.name;
+    EXPECT_NEAR(observed_order(c.q, FractionalMethod::kLubich2, c.f, c.exact), 2.0, 0.15) << c.name;
   }
 }
 

@@ -29,7 +29,8 @@ TEST(GrunwaldLetnikovWeights, OrdersAddUnderConvolution) {
   const auto c = convolve(grunwald_letnikov_weights(1, 200), grunwald_letnikov_weights(0.47, 200));
   const auto direct = grunwald_letnikov_weights(1.47, 200);
   for (std::size_t k = 0; k < c.size(); ++k) EXPECT_NEAR(c[k], direct[k], 1e-14) << k;
-  const auto i = convolve(grunwald_letnikov_weights(-0.3, 200), grunwald_letnikov_weights(0.3, 200));
+  const auto i =
+      convolve(grunwald_letnikov_weights(-0.3, 200), grunwald_letnikov_weights(0.3, 200));
   EXPECT_NEAR(i[0], 1, 1e-15);
   for (std::size_t k = 1; k < i.size(); ++k) EXPECT_NEAR(i[k], 0, 1e-14) << k;
 }
@@ -56,11 +57,10 @@ TEST(Lubich2Weights, AreThePowersOfTheBdf2Polynomial) {
   EXPECT_DOUBLE_EQ(w1[2], 0.5);
   EXPECT_DOUBLE_EQ(w1[3], 0);
   // Order -1 inverts the polynomial: (w * p) = delta.
-  const auto inv = convolve(lubich2_weights(-1, 50), {1.5, -2, 0.5, 0, 0, 0, 0, 0, 0, 0, 0, 0,
-                                                       0,   0,  0,   0, 0, 0, 0, 0, 0, 0, 0, 0,
-                                                       0,   0,  0,   0, 0, 0, 0, 0, 0, 0, 0, 0,
-                                                       0,   0,  0,   0, 0, 0, 0, 0, 0, 0, 0, 0,
-                                                       0,   0});
+  const auto inv =
+      convolve(lubich2_weights(-1, 50),
+               {1.5, -2, 0.5, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,
+                0,   0,  0,   0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});
   EXPECT_NEAR(inv[0], 1, 1e-15);
   for (std::size_t k = 1; k < inv.size(); ++k) EXPECT_NEAR(inv[k], 0, 1e-13) << k;
   // Half orders compose: w(0.5) * w(0.5) = w(1).

@@ -114,7 +114,8 @@ TEST(Pid, BadSettingsAreRejectedWithReasons) {
     Pid pid({}, s);
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_THAT(e.what(), ::testing::HasSubstr("derivative_filter_time_constant_s must be >= 0 (got -1)"));
+    EXPECT_THAT(e.what(),
+                ::testing::HasSubstr("derivative_filter_time_constant_s must be >= 0 (got -1)"));
     EXPECT_THAT(e.what(), ::testing::HasSubstr("output_min 2 must be < output_max 1"));
   }
   EXPECT_THROW(Pid({.kp = -1}, LoopSettings{}), std::invalid_argument);
@@ -129,7 +130,8 @@ TEST(Pid, StateRoundTripReplays) {
   a.save_state(state);
   Pid b({.kp = 1, .ki = 3, .kd = 0.0737}, LoopSettings{});
   EXPECT_EQ(b.load_state(state), state.size());
-  for (int n = 50; n < 100; ++n) ASSERT_EQ(a.update(std::sin(n * 0.1)), b.update(std::sin(n * 0.1)));
+  for (int n = 50; n < 100; ++n)
+    ASSERT_EQ(a.update(std::sin(n * 0.1)), b.update(std::sin(n * 0.1)));
 }
 
 }  // namespace

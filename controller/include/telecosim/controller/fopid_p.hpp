@@ -73,9 +73,9 @@ class FopidP {
   LoopSettings settings_;
   FractionalOperator integral_residual_;
   FractionalOperator derivative_residual_;
-  std::vector<double> integrator_state_;   ///< x_i of each trapezoidal stage
-  std::vector<double> integrator_input_;   ///< previous input of each stage
-  std::vector<double> difference_input_;   ///< previous input of each difference
+  std::vector<double> integrator_state_;  ///< x_i of each trapezoidal stage
+  std::vector<double> integrator_input_;  ///< previous input of each stage
+  std::vector<double> difference_input_;  ///< previous input of each difference
   FirstOrderFilter derivative_filter_;
   FirstOrderFilter prediction_filter_;
   double previous_error_ = 0;
