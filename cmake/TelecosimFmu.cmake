@@ -16,6 +16,7 @@
 # The FMU is also left unpacked in <build>/<dir>/<NAME>.fmu.d for inspection.
 
 set(TELECOSIM_FMU_DIR ${CMAKE_BINARY_DIR}/fmus CACHE INTERNAL "Where .fmu files are written")
+set(TELECOSIM_FMI2_EXPORTS_MAP ${CMAKE_CURRENT_LIST_DIR}/fmi2_exports.map)
 
 function(telecosim_package_fmu)
   cmake_parse_arguments(ARG "" "NAME;LIBRARY;MODEL_DESCRIPTION" "RESOURCES" ${ARGN})
@@ -69,7 +70,9 @@ function(telecosim_add_fmu)
 
   add_library(${ARG_NAME} MODULE)
   target_link_libraries(${ARG_NAME} PRIVATE ${ARG_NAME}_model telecosim_fmi2_abi)
-  target_link_options(${ARG_NAME} PRIVATE -Wl,--exclude-libs,ALL)
+  target_link_options(${ARG_NAME} PRIVATE -Wl,--exclude-libs,ALL
+                      -Wl,--version-script=${TELECOSIM_FMI2_EXPORTS_MAP})
+  set_target_properties(${ARG_NAME} PROPERTIES LINK_DEPENDS ${TELECOSIM_FMI2_EXPORTS_MAP})
   set_target_properties(${ARG_NAME} PROPERTIES PREFIX "" OUTPUT_NAME ${ARG_NAME})
 
   add_executable(${ARG_NAME}_describe)

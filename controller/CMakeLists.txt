@@ -18,3 +18,8 @@ add_library(telecosim::controller ALIAS telecosim_controller)
 target_include_directories(telecosim_controller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(telecosim_controller PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
 telecosim_warnings(telecosim_controller)
+
+# The FMUs: thin adapters over the cores.
+telecosim_add_fmu(NAME joint_controller SOURCES fmu/joint_controller.cpp
+                  LINK_LIBRARIES telecosim::controller)
+telecosim_add_fmu(NAME reference SOURCES fmu/reference.cpp LINK_LIBRARIES telecosim::controller)

@@ -643,9 +643,16 @@ class Fmi2Instance final : public LogSink {
   void restore(const std::vector<std::byte>& bytes) {
     ParsedState p;
     parse(bytes, &p);
-    StateReader component(p.component);
-    slave_->DoLoadState(component);
-    slave_->values_ = std::move(p.values);
+    // Values first, so that the component can rebuild from its restored
+    // parameters; put them back if the component refuses its state.
+    ValueStore previous = std::exchange(slave_->values_, std::move(p.values));
+    try {
+      StateReader component(p.component);
+      slave_->DoLoadState(component);
+    } catch (...) {
+      slave_->values_ = std::move(previous);
+      throw;
+    }
     state_ = static_cast<State>(p.state);
     time_s_ = p.time_s;
     last_successful_time_s_ = p.last_successful_time_s;

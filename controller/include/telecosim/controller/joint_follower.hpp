@@ -87,6 +87,8 @@ class JointFollower {
   [[nodiscard]] bool trajectory_done() const { return done_; }
   [[nodiscard]] bool point_timed_out() const { return timed_out_; }
   [[nodiscard]] std::size_t axis_count() const { return axes_.size(); }
+  /// The laws, for changing gains between samples (not their structure).
+  [[nodiscard]] std::span<AxisLaw> mutable_laws() { return laws_; }
 
   void save_state(std::vector<double>& out) const;
   std::size_t load_state(std::span<const double> in);

@@ -103,21 +103,22 @@ class Slave {
   /// Write the internal state that is not in the variable values (used by
   /// fmi2GetFMUstate and serialisation; called only if the capability is on).
   virtual void DoSaveState(StateWriter& writer) const;
-  /// Read back what DoSaveState wrote.
+  /// Read back what DoSaveState wrote. The variable values are already
+  /// restored when this is called (parameters included).
   virtual void DoLoadState(StateReader& reader);
 
   /// Variable values by value reference.
   /// @throws std::out_of_range if the table has no such variable of the type
   ///         (a component programming error, never an importer input).
-  [[nodiscard]] double& real(fmi2ValueReference vr) { return values_.reals[slot(kR, vr)]; }
-  [[nodiscard]] int& integer(fmi2ValueReference vr) { return values_.integers[slot(kI, vr)]; }
+  [[nodiscard]] double& real(fmi2ValueReference vr) { return values_.reals[slot(VariableType::kReal, vr)]; }
+  [[nodiscard]] int& integer(fmi2ValueReference vr) { return values_.integers[slot(VariableType::kInteger, vr)]; }
   [[nodiscard]] bool boolean(fmi2ValueReference vr) const {
-    return values_.booleans[slot(kB, vr)] != 0;
+    return values_.booleans[slot(VariableType::kBoolean, vr)] != 0;
   }
   void set_boolean(fmi2ValueReference vr, bool value) {
-    values_.booleans[slot(kB, vr)] = value ? 1 : 0;
+    values_.booleans[slot(VariableType::kBoolean, vr)] = value ? 1 : 0;
   }
-  [[nodiscard]] std::string& string(fmi2ValueReference vr) { return values_.strings[slot(kS, vr)]; }
+  [[nodiscard]] std::string& string(fmi2ValueReference vr) { return values_.strings[slot(VariableType::kString, vr)]; }
 
   /// Log through the importer's logger. Messages with status >= fmi2Warning
   /// always pass; fmi2OK messages only when `category` is enabled.
@@ -125,10 +126,6 @@ class Slave {
 
  private:
   friend class Fmi2Instance;
-  static constexpr auto kR = VariableType::kReal;
-  static constexpr auto kI = VariableType::kInteger;
-  static constexpr auto kB = VariableType::kBoolean;
-  static constexpr auto kS = VariableType::kString;
   [[nodiscard]] std::uint32_t slot(VariableType type, fmi2ValueReference vr) const;
 
   const ModelInfo& info_;
