@@ -48,3 +48,8 @@ telecosim_add_test(controller_test
     controller/trajectory_test.cpp
     controller/controller_config_test.cpp
   LINK_LIBRARIES telecosim::controller)
+
+telecosim_add_test(controller_fmu_test
+  SOURCES controller/controller_fmu_test.cpp
+  LINK_LIBRARIES telecosim::fmu_import telecosim::controller
+  FMUS joint_controller reference)
