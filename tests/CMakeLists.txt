@@ -53,3 +53,8 @@ telecosim_add_test(controller_fmu_test
   SOURCES controller/controller_fmu_test.cpp
   LINK_LIBRARIES telecosim::fmu_import telecosim::controller
   FMUS joint_controller reference)
+
+# Its own executable: it replaces the global operator new.
+telecosim_add_test(controller_allocation_test
+  SOURCES controller/allocation_test.cpp
+  LINK_LIBRARIES telecosim::controller)
