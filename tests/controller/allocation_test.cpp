@@ -13,6 +13,10 @@
 #include "telecosim/controller/joint_follower.hpp"
 #include "telecosim/controller/pid.hpp"
 
+// GCC sees our operator delete free() what our operator new malloc()ed and
+// warns of a mismatch that the replacement makes correct.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
 namespace {
 std::atomic<long> g_allocations{0};
 }
