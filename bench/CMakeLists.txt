@@ -6,3 +6,7 @@ get_target_property(probe_fmu_file probe_fmu FMU_FILE)
 get_target_property(lag_fmu_file first_order_lag_fmu FMU_FILE)
 target_compile_definitions(fmi_overhead_bench PRIVATE TELECOSIM_PROBE_FMU="${probe_fmu_file}"
                                                       TELECOSIM_FIRST_ORDER_LAG_FMU="${lag_fmu_file}")
+
+add_executable(controller_bench controller_bench.cpp)
+target_link_libraries(controller_bench PRIVATE telecosim::controller benchmark::benchmark)
+telecosim_warnings(controller_bench)
