@@ -28,11 +28,11 @@ using ctl::kAxes;
 using ctl::kAxisCount;
 
 // Real value-reference blocks; vr = block + axis index.
-constexpr fmi2ValueReference kRef = 0, kQ = 10, kCmd = 20, kError = 30, kP = 40, kI = 50,
-                             kD = 60, kPred = 70, kPidKp = 100, kPidKi = 110, kPidKd = 120,
-                             kFopidKp = 130, kFopidKi = 140, kFopidKd = 150, kFopidLambda = 160,
-                             kFopidMu = 170, kFopidKpred = 180, kOutputMin = 200,
-                             kOutputMax = 210, kSlewRate = 220, kTolerance = 230;
+constexpr fmi2ValueReference kRef = 0, kQ = 10, kCmd = 20, kError = 30, kP = 40, kI = 50, kD = 60,
+                             kPred = 70, kPidKp = 100, kPidKi = 110, kPidKd = 120, kFopidKp = 130,
+                             kFopidKi = 140, kFopidKd = 150, kFopidLambda = 160, kFopidMu = 170,
+                             kFopidKpred = 180, kOutputMin = 200, kOutputMax = 210, kSlewRate = 220,
+                             kTolerance = 230;
 // Real scalars.
 enum : fmi2ValueReference {
   kSamplePeriod = 300,
@@ -85,10 +85,10 @@ class JointController final : public Slave {
     const double ratio = step_s / sample_period_s_;
     const double updates = std::round(ratio);
     if (updates < 1 || std::abs(ratio - updates) > 1e-9 * ratio) {
-      throw std::invalid_argument(
-          "communication step " + std::to_string(step_s) +
-          " s is not a whole multiple of the controller's sample period " +
-          std::to_string(sample_period_s_) + " s (set sample_period_s, or step with a fixed size)");
+      throw std::invalid_argument("communication step " + std::to_string(step_s) +
+                                  " s is not a whole multiple of the controller's sample period " +
+                                  std::to_string(sample_period_s_) +
+                                  " s (set sample_period_s, or step with a fixed size)");
     }
     apply_tunable_gains();
     ctl::FollowerInput in{reference_, measured_};
@@ -228,8 +228,8 @@ class JointController final : public Slave {
 
   [[nodiscard]] std::vector<double> tunable_gains() {
     std::vector<double> g;
-    for (fmi2ValueReference block : {kPidKp, kPidKi, kPidKd, kFopidKp, kFopidKi, kFopidKd,
-                                     kFopidKpred}) {
+    for (fmi2ValueReference block :
+         {kPidKp, kPidKi, kPidKd, kFopidKp, kFopidKi, kFopidKd, kFopidKpred}) {
       for (std::size_t a = 0; a < kAxisCount; ++a) g.push_back(real(at(block, a)));
     }
     return g;
@@ -239,8 +239,8 @@ class JointController final : public Slave {
   void apply_tunable_gains() {
     bool changed = false;
     std::size_t k = 0;
-    for (fmi2ValueReference block : {kPidKp, kPidKi, kPidKd, kFopidKp, kFopidKi, kFopidKd,
-                                     kFopidKpred}) {
+    for (fmi2ValueReference block :
+         {kPidKp, kPidKi, kPidKd, kFopidKp, kFopidKi, kFopidKd, kFopidKpred}) {
       for (std::size_t a = 0; a < kAxisCount; ++a) {
         changed = changed || applied_gains_[k++] != real(at(block, a));
       }
@@ -323,7 +323,8 @@ std::vector<Variable> variables() {
     v.push_back(tunable("fopid.kp." + n, at(kFopidKp, a), fopid.kp, "1", "FOPID-P K_p"));
     v.push_back(tunable("fopid.ki." + n, at(kFopidKi, a), fopid.ki, "1", "FOPID-P K_i"));
     v.push_back(tunable("fopid.kd." + n, at(kFopidKd, a), fopid.kd, "1", "FOPID-P K_d"));
-    v.push_back(tunable("fopid.kpred." + n, at(kFopidKpred, a), fopid.kpred, "1", "FOPID-P K_pred"));
+    v.push_back(
+        tunable("fopid.kpred." + n, at(kFopidKpred, a), fopid.kpred, "1", "FOPID-P K_pred"));
     v.push_back(real_parameter("fopid.lambda." + n, at(kFopidLambda, a), fopid.lambda, "1",
                                "FOPID-P integral order (any > 0)"));
     v.push_back(real_parameter("fopid.mu." + n, at(kFopidMu, a), fopid.mu, "1",

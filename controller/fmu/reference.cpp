@@ -35,7 +35,9 @@ class Reference final : public Slave {
   explicit Reference(const SlaveContext& context) : Slave(context) {}
 
  protected:
-  void DoSetupExperiment(const ExperimentSetup& setup) override { start_time_s_ = setup.start_time_s; }
+  void DoSetupExperiment(const ExperimentSetup& setup) override {
+    start_time_s_ = setup.start_time_s;
+  }
 
   void DoExitInitializationMode() override {
     for (std::size_t a = 0; a < kAxisCount; ++a) {
@@ -81,11 +83,10 @@ class Reference final : public Slave {
  private:
   void write(double t) {
     for (std::size_t a = 0; a < kAxisCount; ++a) {
-      const ctl::Sample s =
-          column_[a] >= 0
-              ? ctl::sample(*trajectory_, static_cast<std::size_t>(column_[a]), t - start_time_s_,
-                            interpolation_)
-              : ctl::evaluate(specs_[a], t);
+      const ctl::Sample s = column_[a] >= 0
+                                ? ctl::sample(*trajectory_, static_cast<std::size_t>(column_[a]),
+                                              t - start_time_s_, interpolation_)
+                                : ctl::evaluate(specs_[a], t);
       real(at(kRef, a)) = s.position;
       real(at(kRefRate, a)) = s.velocity;
     }
@@ -117,8 +118,8 @@ std::vector<Variable> variables() {
                                "ramp and chirp duration"));
     v.push_back(real_parameter("signal." + n + ".frequency_hz", at(kFrequency, a), 0.1, "Hz",
                                "sine frequency, chirp start frequency"));
-    v.push_back(real_parameter("signal." + n + ".end_frequency_hz", at(kEndFrequency, a), 1.0,
-                               "Hz", "chirp end frequency"));
+    v.push_back(real_parameter("signal." + n + ".end_frequency_hz", at(kEndFrequency, a), 1.0, "Hz",
+                               "chirp end frequency"));
   }
   v.push_back(string_parameter("trajectory_file", kTrajectoryFile, "",
                                "waypoints (YAML/CSV); its axes replace their signals"));

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <memory>
-#include <vector>
 #include <new>
+#include <vector>
 
 #include "telecosim/controller/fopid_p.hpp"
 #include "telecosim/controller/joint_follower.hpp"
@@ -69,7 +69,8 @@ TEST(RealTime, LawUpdatesDoNotAllocate) {
 TEST(RealTime, FollowerUpdatesDoNotAllocate) {
   std::vector<FollowerAxis> axes(kAxisCount);
   std::vector<AxisLaw> laws;
-  for (std::size_t a = 0; a < kAxisCount; ++a) laws.emplace_back(FopidP(FopidGains{}, LoopSettings{}));
+  for (std::size_t a = 0; a < kAxisCount; ++a)
+    laws.emplace_back(FopidP(FopidGains{}, LoopSettings{}));
   JointFollower follower(axes, std::move(laws), 0.01, 10.0);
   follower.start_trajectory({{"slew", "luff"}, {{1.0, {0.1, 0.2}}, {2.0, {0.3, 0.1}}}});
   std::array<double, kAxisCount> ref{};

@@ -108,9 +108,11 @@ TEST(JointControllerFmu, BadParametersFailAtInitialisationWithTheReason) {
   };
   expect_init_error([](Instance& c) { c.set_real("derivative_filter_time_constant_s", -0.1); },
                     "derivative_filter_time_constant_s must be >= 0 (got -0.1)");
-  expect_init_error([](Instance& c) {
-    c.set_integer(c.value_reference("memory_length", fmi2::VariableType::kInteger), 0);
-  }, "memory_length must be >= 1");
+  expect_init_error(
+      [](Instance& c) {
+        c.set_integer(c.value_reference("memory_length", fmi2::VariableType::kInteger), 0);
+      },
+      "memory_length must be >= 1");
   expect_init_error([](Instance& c) { set_string(c, "algorithm", "lqr"); },
                     "unknown algorithm 'lqr' (valid: pid, fopid_p)");
   expect_init_error([](Instance& c) { set_string(c, "fractional_method", "fft"); },

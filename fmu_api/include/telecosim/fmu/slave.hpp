@@ -110,15 +110,21 @@ class Slave {
   /// Variable values by value reference.
   /// @throws std::out_of_range if the table has no such variable of the type
   ///         (a component programming error, never an importer input).
-  [[nodiscard]] double& real(fmi2ValueReference vr) { return values_.reals[slot(VariableType::kReal, vr)]; }
-  [[nodiscard]] int& integer(fmi2ValueReference vr) { return values_.integers[slot(VariableType::kInteger, vr)]; }
+  [[nodiscard]] double& real(fmi2ValueReference vr) {
+    return values_.reals[slot(VariableType::kReal, vr)];
+  }
+  [[nodiscard]] int& integer(fmi2ValueReference vr) {
+    return values_.integers[slot(VariableType::kInteger, vr)];
+  }
   [[nodiscard]] bool boolean(fmi2ValueReference vr) const {
     return values_.booleans[slot(VariableType::kBoolean, vr)] != 0;
   }
   void set_boolean(fmi2ValueReference vr, bool value) {
     values_.booleans[slot(VariableType::kBoolean, vr)] = value ? 1 : 0;
   }
-  [[nodiscard]] std::string& string(fmi2ValueReference vr) { return values_.strings[slot(VariableType::kString, vr)]; }
+  [[nodiscard]] std::string& string(fmi2ValueReference vr) {
+    return values_.strings[slot(VariableType::kString, vr)];
+  }
 
   /// Log through the importer's logger. Messages with status >= fmi2Warning
   /// always pass; fmi2OK messages only when `category` is enabled.
