@@ -1,0 +1,263 @@
+/// @file
+/// The `telecosim` command: run, validate, inspect, simulate, metrics.
+
+#include <CLI/CLI.hpp>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include "telecosim/fmu_import/instance.hpp"
+#include "telecosim/master/config.hpp"
+#include "telecosim/master/csv_table.hpp"
+#include "telecosim/master/execution.hpp"
+#include "telecosim/master/metrics.hpp"
+#include "telecosim/master/single_fmu.hpp"
+#include "telecosim/master/system.hpp"
+
+namespace {
+
+using namespace telecosim::master;
+namespace fs = std::filesystem;
+
+std::atomic<bool> g_stop{false};
+
+extern "C" void on_signal(int) { g_stop.store(true); }
+
+std::string format(const std::optional<double>& v) {
+  if (!v) return "n/a";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6g", *v);
+  return buffer;
+}
+
+void print_metrics(const std::string& title, const Metrics& m) {
+  std::printf("%s\n", title.c_str());
+  for (const auto& [name, value] : metric_rows(m)) {
+    std::printf("  %-20s %s\n", name.c_str(), format(value).c_str());
+  }
+}
+
+void write_metrics_json(const fs::path& file,
+                        const std::vector<std::pair<std::string, Metrics>>& all) {
+  std::ofstream out(file);
+  out << "{\n";
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    out << "  \"" << all[i].first << "\": {";
+    const auto rows = metric_rows(all[i].second);
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      out << (k ? ", " : "") << "\"" << rows[k].first
+          << "\": " << (rows[k].second ? format(rows[k].second) : "null");
+    }
+    out << "}" << (i + 1 < all.size() ? "," : "") << "\n";
+  }
+  out << "}\n";
+}
+
+void write_metrics_csv(const fs::path& file,
+                       const std::vector<std::pair<std::string, Metrics>>& all) {
+  std::ofstream out(file);
+  out << "signal";
+  for (const auto& [name, _] : metric_rows(Metrics{})) out << "," << name;
+  out << "\n";
+  for (const auto& [signal, m] : all) {
+    out << signal;
+    for (const auto& [_, value] : metric_rows(m)) out << "," << (value ? format(value) : "");
+    out << "\n";
+  }
+}
+
+Metrics metrics_of(const CsvTable& t, const std::string& ref, const std::string& meas,
+                   const std::string& cmd, const std::string& sat, double band) {
+  MetricsInput in;
+  in.time_s = t.column("time");
+  in.reference = t.column(ref);
+  in.measured = t.column(meas);
+  if (!cmd.empty()) in.command = t.column(cmd);
+  if (!sat.empty()) in.saturated = t.column(sat);
+  in.settling_band = band;
+  return compute_metrics(in);
+}
+
+int run_config(const std::string& path, const std::vector<std::string>& sets,
+               std::optional<double> stop_time, const std::string& output,
+               std::optional<double> real_time, bool validate_only) {
+  Config config = load_config(path);
+  for (const std::string& s : sets) apply_override(config, s);
+  if (stop_time) {
+    config.stop_time = from_seconds(*stop_time);
+    if (config.stop_time <= config.start_time) {
+      throw std::invalid_argument("--stop-time must be after the start time");
+    }
+  }
+  if (!output.empty()) config.record.file = fs::absolute(output);
+  if (config.record.file.empty())
+    config.record.file = fs::absolute(config.file.stem().string() + ".csv");
+  System system(config);
+  for (const std::string& w : system.warnings()) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  if (validate_only) {
+    std::printf("%s: %zu components, %zu connections, %zu events, %zu recorded variables: OK\n",
+                config.file.c_str(), system.components().size(), system.connections().size(),
+                config.events.size(), system.recorded().size());
+    return 0;
+  }
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  RunOptions options;
+  options.real_time_factor = real_time;
+  options.stop = &g_stop;
+  const RunReport report = run(system, options);
+  for (const std::string& w : report.warnings) {
+    if (std::find(system.warnings().begin(), system.warnings().end(), w) ==
+        system.warnings().end()) {
+      std::fprintf(stderr, "warning: %s\n", w.c_str());
+    }
+  }
+  std::printf("%lld steps to t = %g s in %.3f s wall (%.3f us/step), %zu rows in %s\n",
+              static_cast<long long>(report.steps), report.end_time_s, report.wall_time_s,
+              report.steps ? 1e6 * report.wall_time_s / static_cast<double>(report.steps) : 0.0,
+              report.rows, config.record.file.c_str());
+  if (real_time) std::printf("deadline misses: %ld\n", report.deadline_misses);
+  if (!report.ok) {
+    std::fprintf(stderr, "error: %s\n", report.error.c_str());
+    return 1;
+  }
+  if (!config.metrics.empty()) {
+    const CsvTable table = read_csv(config.record.file);
+    std::vector<std::pair<std::string, Metrics>> all;
+    for (const MetricsConfig& m : config.metrics) {
+      all.emplace_back(m.name, metrics_of(table, m.reference, m.measured, m.command, m.saturated,
+                                          m.settling_band));
+      print_metrics(m.name, all.back().second);
+    }
+    fs::path json = config.record.file;
+    json.replace_extension(".metrics.json");
+    write_metrics_json(json, all);
+  }
+  if (report.interrupted) {
+    std::fprintf(stderr, "interrupted: results up to t = %g s kept\n", report.end_time_s);
+    return 130;
+  }
+  return 0;
+}
+
+int inspect(const std::string& path) {
+  const auto fmu = telecosim::fmu_import::Fmu::load(path);
+  const auto& md = fmu->description();
+  const auto& cs = md.co_simulation;
+  std::printf("%s (%s)\n  guid %s, generated by %s\n  %s\n", md.model_name.c_str(),
+              cs.model_identifier.c_str(), md.guid.c_str(), md.generation_tool.c_str(),
+              md.description.c_str());
+  std::printf("  capabilities: variable step %s, get/set state %s, serialize state %s\n",
+              cs.can_handle_variable_communication_step_size ? "yes" : "no",
+              cs.can_get_and_set_fmu_state ? "yes" : "no",
+              cs.can_serialize_fmu_state ? "yes" : "no");
+  std::printf("  %-40s %-6s %-8s %-20s %-10s %-8s %s\n", "name", "vr", "type", "causality",
+              "variab.", "unit", "start");
+  for (const auto& v : md.variables) {
+    std::printf("  %-40s %-6u %-8s %-20s %-10s %-8s %s\n", v.name.c_str(), v.value_reference,
+                std::string(to_string(v.type)).c_str(), std::string(to_string(v.causality)).c_str(),
+                std::string(to_string(v.variability)).c_str(), v.unit.c_str(),
+                v.start ? v.start->c_str() : "");
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "telecosim: co-simulation of FMI 2.0 Co-Simulation FMUs (twin, controllers, hardware)"};
+  app.require_subcommand(1);
+
+  std::string config_path;
+  std::vector<std::string> sets;
+  std::optional<double> stop_time;
+  std::string output;
+  std::optional<double> real_time;
+  auto* run_cmd = app.add_subcommand("run", "run a YAML-configured co-simulation (docs/config.md)");
+  run_cmd->add_option("config", config_path, "the YAML config")
+      ->required()
+      ->check(CLI::ExistingFile);
+  run_cmd->add_option("--set", sets, "override a parameter: component.variable=value (repeatable)");
+  run_cmd->add_option("--stop-time", stop_time, "override simulation.stop_time_s [s]");
+  run_cmd->add_option("--output", output, "override record.file (CSV results)");
+  run_cmd
+      ->add_option("--real-time", real_time,
+                   "pace steps to wall-clock time divided by FACTOR; count deadline misses")
+      ->expected(0, 1)
+      ->default_str("1");
+
+  std::string validate_path;
+  auto* validate_cmd =
+      app.add_subcommand("validate", "check a config and its FMUs without running");
+  validate_cmd->add_option("config", validate_path, "the YAML config")->required();
+
+  std::string fmu_path;
+  auto* inspect_cmd = app.add_subcommand("inspect", "list an FMU's variables and capabilities");
+  inspect_cmd->add_option("fmu", fmu_path, ".fmu file or unpacked directory")->required();
+
+  SingleFmuRun single;
+  double single_start = 0, single_stop = 1, single_step = 0.01;
+  std::string single_fmu, single_inputs, single_output = "simulate.csv";
+  auto* sim_cmd = app.add_subcommand("simulate", "run one FMU alone with inputs from a CSV file");
+  sim_cmd->add_option("fmu", single_fmu, "the FMU")->required();
+  sim_cmd->add_option("--inputs", single_inputs, "CSV: a 'time' column plus input columns");
+  sim_cmd->add_flag("--hold", single.hold, "hold inputs between rows instead of interpolating");
+  sim_cmd->add_option("--start-time", single_start, "[s]");
+  sim_cmd->add_option("--stop-time", single_stop, "[s]");
+  sim_cmd->add_option("--step", single_step, "communication step [s]");
+  sim_cmd->add_option("--set", single.assignments, "variable=value before initialisation");
+  sim_cmd->add_option("--output", single_output, "CSV of every Real output");
+
+  std::string table_path, ref, meas, cmd, sat, json, csv;
+  double band = 0.02;
+  auto* metrics_cmd = app.add_subcommand("metrics", "compute tracking metrics from a results CSV");
+  metrics_cmd->add_option("results", table_path, "results CSV")->required();
+  metrics_cmd->add_option("--ref", ref, "reference column")->required();
+  metrics_cmd->add_option("--meas", meas, "measured column")->required();
+  metrics_cmd->add_option("--cmd", cmd, "command column (effort, total variation)");
+  metrics_cmd->add_option("--sat", sat, "saturation flag column");
+  metrics_cmd->add_option("--band", band, "settling band, fraction of the step (default 0.02)");
+  metrics_cmd->add_option("--json", json, "write the metrics as JSON");
+  metrics_cmd->add_option("--csv", csv, "write the metrics as CSV");
+
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (*run_cmd) {
+      if (run_cmd->count("--real-time") && !real_time) real_time = 1.0;
+      return run_config(config_path, sets, stop_time, output, real_time, false);
+    }
+    if (*validate_cmd) return run_config(validate_path, {}, {}, "", {}, true);
+    if (*inspect_cmd) return inspect(fmu_path);
+    if (*sim_cmd) {
+      single.fmu = single_fmu;
+      single.inputs = single_inputs;
+      single.output = single_output;
+      single.start_time = from_seconds(single_start);
+      single.stop_time = from_seconds(single_stop);
+      single.step_size = from_seconds(single_step);
+      if (single.step_size.count() <= 0 || single.stop_time <= single.start_time) {
+        throw std::invalid_argument("need --step > 0 and --stop-time after --start-time");
+      }
+      const auto steps = simulate_single(single);
+      std::printf("%lld steps, results in %s\n", static_cast<long long>(steps),
+                  single_output.c_str());
+      return 0;
+    }
+    if (*metrics_cmd) {
+      const CsvTable table = read_csv(table_path);
+      const Metrics m = metrics_of(table, ref, meas, cmd, sat, band);
+      print_metrics(meas + " vs " + ref, m);
+      if (!json.empty()) write_metrics_json(json, {{meas, m}});
+      if (!csv.empty()) write_metrics_csv(csv, {{meas, m}});
+      return 0;
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "telecosim: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

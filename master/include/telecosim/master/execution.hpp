@@ -1,0 +1,46 @@
+#pragma once
+/// @file
+/// Runs a System: the FMI 2.0 call sequence, fixed-step Gauss-Seidel or
+/// Jacobi stepping, events, streamed CSV results, real-time pacing.
+
+#include <atomic>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "telecosim/master/system.hpp"
+
+namespace telecosim::master {
+
+struct RunOptions {
+  /// Pace each step to wall-clock time divided by this factor (1 = real time).
+  std::optional<double> real_time_factor;
+  /// Polled after every step; when set, the run finishes that step,
+  /// terminates the FMUs and closes the results (SIGINT/SIGTERM).
+  const std::atomic<bool>* stop = nullptr;
+};
+
+struct RunReport {
+  bool ok = true;
+  std::string error;  ///< names the component, the time and the FMU's reason
+  bool interrupted = false;
+  std::int64_t steps = 0;
+  double end_time_s = 0;
+  std::size_t rows = 0;
+  double wall_time_s = 0;
+  long deadline_misses = 0;
+  std::vector<std::string> warnings;  ///< fmi2Warning/discard messages, loop notes
+};
+
+/// Call sequence: fmi2SetupExperiment, parameters and start values,
+/// fmi2EnterInitializationMode, connected values propagated in stepping
+/// order, fmi2ExitInitializationMode, first results row, then per step:
+/// event values, inputs from outputs (Gauss-Seidel: each component reads the
+/// newest outputs just before it steps; Jacobi: every component reads the
+/// outputs of the previous communication point), fmi2DoStep(t_n, h) with
+/// t_n = start + n h counted in integer nanoseconds, results row; finally
+/// fmi2Terminate. A component's fmi2Discard or fmi2Error ends the run with a
+/// report naming it; the results written so far are kept.
+[[nodiscard]] RunReport run(System& system, const RunOptions& options = {});
+
+}  // namespace telecosim::master

@@ -1,0 +1,30 @@
+#pragma once
+/// @file
+/// Runs one FMU alone with its inputs read from a CSV file: how a user tests
+/// a component in isolation (`telecosim simulate`).
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "telecosim/master/sim_time.hpp"
+
+namespace telecosim::master {
+
+struct SingleFmuRun {
+  std::filesystem::path fmu;
+  /// A `time` column (seconds) plus one column per FMU input, named as the
+  /// input; values between rows are interpolated linearly or held.
+  std::filesystem::path inputs;
+  bool hold = false;
+  SimDuration start_time{0};
+  SimDuration stop_time{0};
+  SimDuration step_size{0};
+  std::vector<std::string> assignments;  ///< "variable=value", set before initialisation
+  std::filesystem::path output;          ///< every output, one row per step
+};
+
+/// @return the number of steps run. @throws std::exception with the reason.
+std::int64_t simulate_single(const SingleFmuRun& run);
+
+}  // namespace telecosim::master

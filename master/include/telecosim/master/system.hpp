@@ -1,0 +1,91 @@
+#pragma once
+/// @file
+/// A config turned into loaded FMUs, instances and resolved connections: what
+/// `telecosim validate` checks and `telecosim run` steps.
+
+#include <memory>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "telecosim/fmu_import/instance.hpp"
+#include "telecosim/master/config.hpp"
+
+namespace telecosim::master {
+
+using fmi2::VariableType;
+
+/// One variable of one component.
+struct VariableRef {
+  std::size_t component = 0;
+  fmi2ValueReference vr = 0;
+  VariableType type = VariableType::kReal;
+  std::string name;  ///< "component.variable"
+  std::string unit;
+};
+
+struct Connection {
+  VariableRef from;
+  VariableRef to;
+  Origin origin;
+};
+
+/// A parameter or start value with its typed value.
+struct Assignment {
+  VariableRef variable;
+  std::variant<double, int, bool, std::string> value;
+  Origin origin;
+};
+
+struct Component {
+  std::string name;
+  std::shared_ptr<const fmu_import::Fmu> fmu;
+  std::unique_ptr<fmu_import::Instance> instance;
+  std::vector<Assignment> assignments;
+};
+
+/// Move-only: owns the instances (index handles everywhere else).
+class System {
+ public:
+  /// Load every FMU, instantiate, and resolve parameters, connections (with
+  /// '*' patterns), event targets, recorded variables and metrics signals.
+  /// @throws ConfigError naming the file and line, with "did you mean" for
+  ///   unknown components and variables: a pattern matching nothing or
+  ///   patterns whose sets differ, a connection into a non-input or between
+  ///   different types, an input connected twice, an event on a connected or
+  ///   non-Real input, an unparseable parameter value.
+  explicit System(const Config& config);
+
+  System(System&&) = default;
+  System& operator=(System&&) = default;
+
+  [[nodiscard]] const Config& config() const { return config_; }
+  [[nodiscard]] std::vector<Component>& components() { return components_; }
+  [[nodiscard]] const std::vector<Component>& components() const { return components_; }
+  [[nodiscard]] const std::vector<Connection>& connections() const { return connections_; }
+  /// Stepping order for Gauss-Seidel (indices into components()).
+  [[nodiscard]] const std::vector<std::size_t>& order() const { return order_; }
+  /// Non-fatal findings (e.g. a feedback loop broken Jacobi-style).
+  [[nodiscard]] const std::vector<std::string>& warnings() const { return warnings_; }
+  [[nodiscard]] const std::vector<VariableRef>& event_targets() const { return event_targets_; }
+  [[nodiscard]] const std::vector<VariableRef>& recorded() const { return recorded_; }
+
+  /// "component.variable" -> reference. @throws ConfigError at `origin`.
+  [[nodiscard]] VariableRef resolve(const std::string& full_name, const Origin& origin) const;
+
+ private:
+  void resolve_connections();
+  void compute_order();
+  std::vector<VariableRef> expand(const std::string& pattern, const Origin& origin,
+                                  bool outputs_only, std::vector<std::string>* captures) const;
+
+  Config config_;
+  std::vector<Component> components_;
+  std::vector<Connection> connections_;
+  std::vector<std::size_t> order_;
+  std::vector<std::string> warnings_;
+  std::vector<VariableRef> event_targets_;
+  std::vector<VariableRef> recorded_;
+};
+
+}  // namespace telecosim::master

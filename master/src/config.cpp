@@ -1,0 +1,306 @@
+#include "telecosim/master/config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <set>
+
+namespace telecosim::master {
+namespace {
+
+namespace fs = std::filesystem;
+
+class Reader {
+ public:
+  explicit Reader(fs::path file) : file_(std::move(file)) {}
+
+  [[nodiscard]] Origin at(const YAML::Node& node) const {
+    return {file_, static_cast<std::size_t>(node.Mark().line) + 1};
+  }
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& why) const {
+    throw ConfigError(at(node), why);
+  }
+
+  void keys(const YAML::Node& map, const std::string& where,
+            const std::set<std::string>& valid) const {
+    if (!map.IsMap()) fail(map, "'" + where + "' must be a mapping");
+    for (const auto& entry : map) {
+      const std::string key = entry.first.as<std::string>();
+      if (!valid.contains(key)) {
+        std::string list;
+        for (const std::string& k : valid) list += (list.empty() ? "" : ", ") + k;
+        fail(entry.first, "unknown key '" + key + "' in " + where + " (valid: " + list + ")");
+      }
+    }
+  }
+
+  [[nodiscard]] std::string text(const YAML::Node& node, const std::string& what) const {
+    if (!node.IsScalar()) fail(node, "'" + what + "' must be a scalar");
+    return expand(node, node.as<std::string>());
+  }
+
+  [[nodiscard]] double number(const YAML::Node& node, const std::string& what) const {
+    const std::string t = text(node, what);
+    char* end = nullptr;
+    const double v = std::strtod(t.c_str(), &end);
+    if (t.empty() || *end != '\0' || !std::isfinite(v)) {
+      fail(node, "'" + what + "' must be a finite number, got '" + t + "'");
+    }
+    return v;
+  }
+
+  [[nodiscard]] SimDuration seconds(const YAML::Node& node, const std::string& what) const {
+    return from_seconds(number(node, what));
+  }
+
+  [[nodiscard]] fs::path path(const YAML::Node& node, const std::string& what) const {
+    fs::path p = text(node, what);
+    if (p.is_relative()) p = file_.parent_path() / p;
+    return p.lexically_normal();
+  }
+
+  /// ${NAME} and $NAME from the environment.
+  [[nodiscard]] std::string expand(const YAML::Node& node, const std::string& in) const {
+    std::string out;
+    for (std::size_t i = 0; i < in.size(); ++i) {
+      if (in[i] != '$') {
+        out += in[i];
+        continue;
+      }
+      std::string name;
+      std::size_t j = i + 1;
+      if (j < in.size() && in[j] == '{') {
+        const std::size_t close = in.find('}', j);
+        if (close == std::string::npos) fail(node, "unterminated ${ in '" + in + "'");
+        name = in.substr(j + 1, close - j - 1);
+        j = close + 1;
+      } else {
+        while (j < in.size() && (std::isalnum(static_cast<unsigned char>(in[j])) || in[j] == '_')) {
+          name += in[j++];
+        }
+      }
+      if (name.empty()) {
+        out += '$';
+        continue;
+      }
+      const char* value = std::getenv(name.c_str());
+      if (value == nullptr) fail(node, "environment variable '" + name + "' is not set");
+      out += value;
+      i = j - 1;
+    }
+    return out;
+  }
+
+ private:
+  fs::path file_;
+};
+
+/// "a.b -> c.d"
+ConnectionConfig parse_connection(const Reader& r, const YAML::Node& node) {
+  const std::string line = r.text(node, "connection");
+  const std::size_t arrow = line.find("->");
+  if (arrow == std::string::npos)
+    r.fail(node, "a connection is 'component.output -> component.input'");
+  auto trim = [](std::string s) {
+    s.erase(0, s.find_first_not_of(" \t"));
+    s.erase(s.find_last_not_of(" \t") + 1);
+    return s;
+  };
+  ConnectionConfig c{trim(line.substr(0, arrow)), trim(line.substr(arrow + 2)), r.at(node)};
+  for (const std::string* side : {&c.from, &c.to}) {
+    if (side->find('.') == std::string::npos || side->front() == '.') {
+      r.fail(node, "'" + *side + "' is not 'component.variable'");
+    }
+  }
+  return c;
+}
+
+}  // namespace
+
+Config load_config(const fs::path& path) {
+  const fs::path file = fs::absolute(path).lexically_normal();
+  if (!fs::is_regular_file(file)) throw ConfigError({file, 0}, "no such config file");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file.string());
+  } catch (const YAML::Exception& e) {
+    throw ConfigError({file, static_cast<std::size_t>(e.mark.line) + 1}, "YAML syntax: " + e.msg);
+  }
+  const Reader r(file);
+  Config c;
+  c.file = file;
+  if (!root.IsMap()) r.fail(root, "the config must be a mapping");
+  r.keys(root, "the config",
+         {"simulation", "components", "connections", "events", "record", "metrics"});
+
+  const YAML::Node sim = root["simulation"];
+  if (!sim) r.fail(root, "missing 'simulation'");
+  r.keys(sim, "simulation", {"start_time_s", "stop_time_s", "step_size_s", "algorithm", "order"});
+  c.simulation_origin = r.at(sim);
+  if (sim["start_time_s"]) c.start_time = r.seconds(sim["start_time_s"], "start_time_s");
+  if (!sim["stop_time_s"]) r.fail(sim, "missing 'stop_time_s'");
+  if (!sim["step_size_s"]) r.fail(sim, "missing 'step_size_s'");
+  c.stop_time = r.seconds(sim["stop_time_s"], "stop_time_s");
+  c.step_size = r.seconds(sim["step_size_s"], "step_size_s");
+  if (c.step_size.count() <= 0) r.fail(sim["step_size_s"], "step_size_s must be > 0");
+  if (c.stop_time <= c.start_time)
+    r.fail(sim["stop_time_s"], "stop_time_s must be after start_time_s");
+  if (const YAML::Node a = sim["algorithm"]) {
+    const std::string name = r.text(a, "algorithm");
+    if (name == "gauss_seidel") {
+      c.algorithm = Algorithm::kGaussSeidel;
+    } else if (name == "jacobi") {
+      c.algorithm = Algorithm::kJacobi;
+    } else {
+      r.fail(a, "unknown algorithm '" + name + "' (valid: gauss_seidel, jacobi)");
+    }
+  }
+  if (const YAML::Node o = sim["order"]) {
+    if (!o.IsSequence()) r.fail(o, "'order' must be a list of component names");
+    for (const YAML::Node& n : o) c.order.push_back(r.text(n, "order"));
+  }
+
+  const YAML::Node components = root["components"];
+  if (!components || !components.IsMap() || components.size() == 0) {
+    r.fail(components ? components : root, "'components' must map names to components");
+  }
+  std::set<std::string> names;
+  for (const auto& entry : components) {
+    ComponentConfig comp;
+    comp.name = entry.first.as<std::string>();
+    comp.origin = r.at(entry.first);
+    if (comp.name.empty() || comp.name.find('.') != std::string::npos) {
+      r.fail(entry.first, "component name '" + comp.name + "' must be non-empty without '.'");
+    }
+    names.insert(comp.name);
+    r.keys(entry.second, "component '" + comp.name + "'", {"fmu", "parameters"});
+    if (!entry.second["fmu"]) r.fail(entry.second, "component '" + comp.name + "' has no 'fmu'");
+    comp.fmu = r.path(entry.second["fmu"], "fmu");
+    if (!fs::exists(comp.fmu)) {
+      r.fail(entry.second["fmu"], "FMU file " + comp.fmu.string() + " does not exist");
+    }
+    if (const YAML::Node p = entry.second["parameters"]) {
+      if (!p.IsMap()) r.fail(p, "'parameters' must be a mapping");
+      for (const auto& param : p) {
+        comp.parameters.push_back({param.first.as<std::string>(),
+                                   r.text(param.second, param.first.as<std::string>()),
+                                   r.at(param.first)});
+      }
+    }
+    c.components.push_back(std::move(comp));
+  }
+
+  if (const YAML::Node conns = root["connections"]) {
+    if (!conns.IsSequence()) r.fail(conns, "'connections' must be a list");
+    for (const YAML::Node& n : conns) c.connections.push_back(parse_connection(r, n));
+  }
+
+  if (const YAML::Node events = root["events"]) {
+    if (!events.IsSequence()) r.fail(events, "'events' must be a list");
+    for (const YAML::Node& n : events) {
+      r.keys(n, "an event",
+             {"time_s", "set", "ramp", "impulse", "value", "to", "duration_s", "amplitude",
+              "width_s"});
+      EventConfig e;
+      e.origin = r.at(n);
+      if (!n["time_s"]) r.fail(n, "an event needs 'time_s'");
+      e.time = r.seconds(n["time_s"], "time_s");
+      const int kinds = (n["set"] ? 1 : 0) + (n["ramp"] ? 1 : 0) + (n["impulse"] ? 1 : 0);
+      if (kinds != 1) r.fail(n, "an event has exactly one of 'set', 'ramp', 'impulse'");
+      auto need = [&](const char* key) {
+        if (!n[key]) r.fail(n, std::string("this event needs '") + key + "'");
+        return n[key];
+      };
+      if (n["set"]) {
+        e.kind = EventConfig::Kind::kSet;
+        e.variable = r.text(n["set"], "set");
+        e.value = r.number(need("value"), "value");
+      } else if (n["ramp"]) {
+        e.kind = EventConfig::Kind::kRamp;
+        e.variable = r.text(n["ramp"], "ramp");
+        e.value = r.number(need("to"), "to");
+        e.duration = r.seconds(need("duration_s"), "duration_s");
+        if (e.duration.count() <= 0) r.fail(n["duration_s"], "duration_s must be > 0");
+      } else {
+        e.kind = EventConfig::Kind::kImpulse;
+        e.variable = r.text(n["impulse"], "impulse");
+        e.value = r.number(need("amplitude"), "amplitude");
+        e.duration = r.seconds(need("width_s"), "width_s");
+        if (e.duration.count() <= 0) r.fail(n["width_s"], "width_s must be > 0");
+      }
+      c.events.push_back(std::move(e));
+    }
+  }
+
+  if (const YAML::Node rec = root["record"]) {
+    r.keys(rec, "record", {"file", "variables", "decimation"});
+    c.record.origin = r.at(rec);
+    if (rec["file"]) c.record.file = r.path(rec["file"], "file");
+    if (const YAML::Node v = rec["variables"]) {
+      if (!v.IsSequence()) r.fail(v, "'variables' must be a list of patterns");
+      for (const YAML::Node& p : v) c.record.variables.push_back(r.text(p, "variables"));
+    }
+    if (const YAML::Node d = rec["decimation"]) {
+      const double k = r.number(d, "decimation");
+      if (k < 1 || k != std::floor(k)) r.fail(d, "decimation must be a whole number >= 1");
+      c.record.decimation = static_cast<int>(k);
+    }
+  }
+
+  if (const YAML::Node metrics = root["metrics"]) {
+    if (!metrics.IsSequence()) r.fail(metrics, "'metrics' must be a list");
+    for (const YAML::Node& n : metrics) {
+      r.keys(n, "a metrics entry",
+             {"name", "reference", "measured", "command", "saturated", "settling_band"});
+      MetricsConfig m;
+      m.origin = r.at(n);
+      if (!n["reference"] || !n["measured"]) r.fail(n, "metrics need 'reference' and 'measured'");
+      m.reference = r.text(n["reference"], "reference");
+      m.measured = r.text(n["measured"], "measured");
+      m.name = n["name"] ? r.text(n["name"], "name") : m.measured;
+      if (n["command"]) m.command = r.text(n["command"], "command");
+      if (n["saturated"]) m.saturated = r.text(n["saturated"], "saturated");
+      if (n["settling_band"]) {
+        m.settling_band = r.number(n["settling_band"], "settling_band");
+        if (!(m.settling_band > 0 && m.settling_band < 1)) {
+          r.fail(n["settling_band"], "settling_band must be in (0, 1)");
+        }
+      }
+      c.metrics.push_back(std::move(m));
+    }
+  }
+  for (const std::string& name : c.order) {
+    if (!names.contains(name)) {
+      throw ConfigError(c.simulation_origin, "order names unknown component '" + name + "'");
+    }
+  }
+  return c;
+}
+
+void apply_override(Config& config, const std::string& assignment) {
+  const std::size_t eq = assignment.find('=');
+  const std::size_t dot = assignment.find('.');
+  if (eq == std::string::npos || dot == std::string::npos || dot > eq) {
+    throw std::invalid_argument("--set expects component.variable=value, got '" + assignment + "'");
+  }
+  const std::string component = assignment.substr(0, dot);
+  for (ComponentConfig& c : config.components) {
+    if (c.name != component) continue;
+    const std::string variable = assignment.substr(dot + 1, eq - dot - 1);
+    const std::string value = assignment.substr(eq + 1);
+    for (ParameterValue& p : c.parameters) {
+      if (p.name == variable) {
+        p.text = value;
+        p.origin = {"--set", 0};
+        return;
+      }
+    }
+    c.parameters.push_back({variable, value, {"--set", 0}});
+    return;
+  }
+  throw std::invalid_argument("--set " + assignment + ": no component '" + component + "'");
+}
+
+}  // namespace telecosim::master

@@ -1,0 +1,71 @@
+#include "telecosim/master/event_schedule.hpp"
+
+#include <algorithm>
+
+namespace telecosim::master {
+
+InputSignal::InputSignal(double base_value, const std::vector<EventConfig>& events,
+                         SimDuration start, SimDuration step)
+    : base_(base_value) {
+  std::vector<const EventConfig*> sorted;
+  for (const EventConfig& e : events) sorted.push_back(&e);
+  std::stable_sort(sorted.begin(), sorted.end(),
+                   [](const EventConfig* a, const EventConfig* b) { return a->time < b->time; });
+  double level = base_value;
+  for (const EventConfig* e : sorted) {
+    switch (e->kind) {
+      case EventConfig::Kind::kSet: {
+        // Snap to the first communication point at or after the event.
+        const auto offset = (e->time - start).count();
+        const auto n = offset <= 0 ? 0 : (offset + step.count() - 1) / step.count();
+        const double t = to_seconds(start + step * n);
+        level_.push_back({t, level});
+        level_.push_back({t, e->value});
+        level = e->value;
+        break;
+      }
+      case EventConfig::Kind::kRamp:
+        level_.push_back({to_seconds(e->time), level});
+        level_.push_back({to_seconds(e->time + e->duration), e->value});
+        level = e->value;
+        break;
+      case EventConfig::Kind::kImpulse:
+        pulses_.push_back({to_seconds(e->time), to_seconds(e->time + e->duration), e->value});
+        break;
+    }
+  }
+}
+
+double InputSignal::level_integral(double a, double b) const {
+  // The level is base_ before the first breakpoint, linear between
+  // consecutive ones (equal times are jumps of zero width), and the last
+  // value after the last one.
+  double total = 0;
+  const double first = level_.front().time_s;
+  const double last = level_.back().time_s;
+  if (a < first) total += base_ * (std::min(b, first) - a);
+  for (std::size_t i = 1; i < level_.size(); ++i) {
+    const Breakpoint& p = level_[i - 1];
+    const Breakpoint& q = level_[i];
+    const double lo = std::max(a, p.time_s);
+    const double hi = std::min(b, q.time_s);
+    if (hi <= lo || q.time_s <= p.time_s) continue;
+    auto at = [&](double x) {
+      return p.value + (q.value - p.value) * (x - p.time_s) / (q.time_s - p.time_s);
+    };
+    total += 0.5 * (at(lo) + at(hi)) * (hi - lo);
+  }
+  if (b > last) total += level_.back().value * (b - std::max(a, last));
+  return total;
+}
+
+double InputSignal::step_value(double t, double h) const {
+  double value = level_.empty() ? base_ : level_integral(t, t + h) / h;
+  for (const Pulse& p : pulses_) {
+    const double overlap = std::min(t + h, p.end_s) - std::max(t, p.begin_s);
+    if (overlap > 0) value += p.amplitude * overlap / h;
+  }
+  return value;
+}
+
+}  // namespace telecosim::master

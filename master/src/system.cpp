@@ -1,0 +1,255 @@
+#include "telecosim/master/system.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <set>
+
+#include "telecosim/fmu_import/error.hpp"
+#include "telecosim/master/names.hpp"
+
+namespace telecosim::master {
+namespace {
+
+using fmu_import::ScalarVariable;
+
+std::variant<double, int, bool, std::string> typed(const ScalarVariable& v, const std::string& text,
+                                                   const Origin& origin, const std::string& name) {
+  auto bad = [&](const char* type) {
+    throw ConfigError(origin, "'" + text + "' is not a valid " + type + " for " + name);
+  };
+  switch (v.type) {
+    case VariableType::kReal: {
+      char* end = nullptr;
+      const double d = std::strtod(text.c_str(), &end);
+      if (text.empty() || *end != '\0' || !std::isfinite(d)) bad("Real");
+      return d;
+    }
+    case VariableType::kInteger: {
+      char* end = nullptr;
+      errno = 0;
+      const long n = std::strtol(text.c_str(), &end, 10);
+      if (text.empty() || *end != '\0' || errno == ERANGE || n < INT32_MIN || n > INT32_MAX) {
+        bad("Integer");
+      }
+      return static_cast<int>(n);
+    }
+    case VariableType::kBoolean:
+      if (text == "true" || text == "1") return true;
+      if (text == "false" || text == "0") return false;
+      bad("Boolean (true or false)");
+      break;
+    case VariableType::kString:
+      return text;
+  }
+  return text;
+}
+
+}  // namespace
+
+System::System(const Config& config) : config_(config) {
+  for (const ComponentConfig& c : config_.components) {
+    Component component;
+    component.name = c.name;
+    try {
+      component.fmu = fmu_import::Fmu::load(c.fmu);
+      component.instance = std::make_unique<fmu_import::Instance>(component.fmu, c.name);
+    } catch (const fmu_import::FmuError& e) {
+      throw ConfigError(c.origin, "component '" + c.name + "': " + e.what());
+    }
+    components_.push_back(std::move(component));
+  }
+  for (std::size_t i = 0; i < components_.size(); ++i) {
+    for (const ParameterValue& p : config_.components[i].parameters) {
+      const VariableRef ref = resolve(components_[i].name + "." + p.name, p.origin);
+      const ScalarVariable& v = *components_[i].fmu->description().find(p.name);
+      if (v.causality != fmi2::Causality::kParameter && v.causality != fmi2::Causality::kInput) {
+        throw ConfigError(p.origin, ref.name + " is a " +
+                                        std::string(fmi2::to_string(v.causality)) +
+                                        ", not a parameter or input");
+      }
+      components_[i].assignments.push_back({ref, typed(v, p.text, p.origin, ref.name), p.origin});
+    }
+  }
+  resolve_connections();
+  compute_order();
+
+  std::set<std::pair<std::size_t, fmi2ValueReference>> connected;
+  for (const Connection& c : connections_) connected.insert({c.to.component, c.to.vr});
+  for (const EventConfig& e : config_.events) {
+    const VariableRef ref = resolve(e.variable, e.origin);
+    const ScalarVariable& v = *components_[ref.component].fmu->description().find(
+        e.variable.substr(e.variable.find('.') + 1));
+    if (ref.type != VariableType::kReal || v.causality != fmi2::Causality::kInput) {
+      throw ConfigError(e.origin, "events act on Real inputs; " + ref.name + " is not one");
+    }
+    if (connected.contains({ref.component, ref.vr})) {
+      throw ConfigError(e.origin, ref.name + " is connected; an event cannot also drive it");
+    }
+    event_targets_.push_back(ref);
+  }
+
+  std::set<std::string> seen;
+  auto record = [&](const VariableRef& ref) {
+    if (seen.insert(ref.name).second) recorded_.push_back(ref);
+  };
+  if (config_.record.variables.empty()) {
+    for (const Component& c : components_) {
+      for (const VariableRef& ref : expand(c.name + ".*", config_.record.origin, true, nullptr)) {
+        record(ref);
+      }
+    }
+  }
+  for (const std::string& pattern : config_.record.variables) {
+    for (const VariableRef& ref : expand(pattern, config_.record.origin, false, nullptr))
+      record(ref);
+  }
+  // In-run metrics are computed from the results file: record their signals.
+  for (const MetricsConfig& m : config_.metrics) {
+    for (const std::string* name : {&m.reference, &m.measured, &m.command, &m.saturated}) {
+      if (!name->empty()) record(resolve(*name, m.origin));
+    }
+  }
+}
+
+VariableRef System::resolve(const std::string& full, const Origin& origin) const {
+  const std::size_t dot = full.find('.');
+  const std::string component = full.substr(0, dot);
+  const auto it = std::find_if(components_.begin(), components_.end(),
+                               [&](const Component& c) { return c.name == component; });
+  if (dot == std::string::npos || it == components_.end()) {
+    std::vector<std::string> names;
+    for (const Component& c : components_) names.push_back(c.name);
+    throw ConfigError(origin, "unknown component '" + component + "' in '" + full + "'" +
+                                  did_you_mean(component, names));
+  }
+  const std::string variable = full.substr(dot + 1);
+  const auto& md = it->fmu->description();
+  const ScalarVariable* v = md.find(variable);
+  if (v == nullptr) {
+    std::vector<std::string> names;
+    for (const ScalarVariable& s : md.variables) names.push_back(s.name);
+    throw ConfigError(origin, "component '" + component + "' (" + md.model_name +
+                                  ") has no variable '" + variable + "'" +
+                                  did_you_mean(variable, names));
+  }
+  return {static_cast<std::size_t>(it - components_.begin()), v->value_reference, v->type, full,
+          v->unit};
+}
+
+std::vector<VariableRef> System::expand(const std::string& pattern, const Origin& origin,
+                                        bool outputs_only,
+                                        std::vector<std::string>* captures) const {
+  if (pattern.find('*') == std::string::npos) return {resolve(pattern, origin)};
+  std::vector<VariableRef> out;
+  for (std::size_t c = 0; c < components_.size(); ++c) {
+    for (const ScalarVariable& v : components_[c].fmu->description().variables) {
+      if (outputs_only && v.causality != fmi2::Causality::kOutput) continue;
+      const std::string full = components_[c].name + "." + v.name;
+      std::string captured;
+      if (glob_match(pattern, full, &captured)) {
+        out.push_back({c, v.value_reference, v.type, full, v.unit});
+        if (captures != nullptr) captures->push_back(captured);
+      }
+    }
+  }
+  if (out.empty()) throw ConfigError(origin, "'" + pattern + "' matches no variable");
+  return out;
+}
+
+void System::resolve_connections() {
+  std::set<std::pair<std::size_t, fmi2ValueReference>> targets;
+  for (const ConnectionConfig& cc : config_.connections) {
+    std::vector<std::string> captures;
+    const std::vector<VariableRef> sources = expand(cc.from, cc.origin, true, &captures);
+    for (std::size_t k = 0; k < sources.size(); ++k) {
+      std::string destination = cc.to;
+      if (const std::size_t star = destination.find('*'); star != std::string::npos) {
+        if (cc.from.find('*') == std::string::npos) {
+          throw ConfigError(cc.origin, "'" + cc.to + "' has a '*' but '" + cc.from + "' has none");
+        }
+        destination.replace(star, 1, captures[k]);
+      } else if (sources.size() > 1) {
+        throw ConfigError(cc.origin, "'" + cc.from + "' matches " + std::to_string(sources.size()) +
+                                         " outputs but '" + cc.to + "' names one input");
+      }
+      VariableRef to;
+      try {
+        to = resolve(destination, cc.origin);
+      } catch (const ConfigError& e) {
+        throw ConfigError(cc.origin, "'" + cc.from + " -> " + cc.to + "': " + sources[k].name +
+                                         " has no counterpart " + destination +
+                                         " (the two sides match different sets)");
+      }
+      const auto& md = components_[to.component].fmu->description();
+      const ScalarVariable& tv = *md.find(destination.substr(destination.find('.') + 1));
+      if (tv.causality != fmi2::Causality::kInput) {
+        throw ConfigError(cc.origin, destination + " is a " +
+                                         std::string(fmi2::to_string(tv.causality)) +
+                                         ", not an input: it cannot be connected to");
+      }
+      if (tv.type != sources[k].type) {
+        throw ConfigError(cc.origin, "cannot connect " + sources[k].name + " (" +
+                                         std::string(fmi2::to_string(sources[k].type)) + ") to " +
+                                         destination + " (" +
+                                         std::string(fmi2::to_string(tv.type)) + ")");
+      }
+      if (!targets.insert({to.component, to.vr}).second) {
+        throw ConfigError(cc.origin, destination + " is connected twice");
+      }
+      connections_.push_back({sources[k], to, cc.origin});
+    }
+  }
+}
+
+void System::compute_order() {
+  const std::size_t n = components_.size();
+  if (!config_.order.empty()) {
+    std::set<std::size_t> given;
+    for (const std::string& name : config_.order) {
+      for (std::size_t i = 0; i < n; ++i) {
+        if (components_[i].name == name && given.insert(i).second) order_.push_back(i);
+      }
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!given.contains(i)) order_.push_back(i);  // unlisted: after, in config order
+    }
+    return;
+  }
+  // Topological order of "feeds into"; a cycle is broken at its first member
+  // in config order, whose inputs from the cycle are then one step delayed.
+  std::vector<std::set<std::size_t>> feeds(n);
+  std::vector<int> indegree(n, 0);
+  for (const Connection& c : connections_) {
+    if (c.from.component != c.to.component &&
+        feeds[c.from.component].insert(c.to.component).second) {
+      ++indegree[c.to.component];
+    }
+  }
+  std::vector<bool> placed(n, false);
+  while (order_.size() < n) {
+    std::size_t next = n;
+    for (std::size_t i = 0; i < n && next == n; ++i) {
+      if (!placed[i] && indegree[i] == 0) next = i;
+    }
+    if (next == n) {
+      std::string members;
+      std::size_t first = n;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (placed[i]) continue;
+        if (first == n) first = i;
+        members += (members.empty() ? "" : ", ") + components_[i].name;
+      }
+      warnings_.push_back("feedback loop among " + members + ": '" + components_[first].name +
+                          "' steps first, so its inputs from the loop lag one step (Jacobi); set "
+                          "simulation.order to choose");
+      next = first;
+    }
+    placed[next] = true;
+    order_.push_back(next);
+    for (std::size_t j : feeds[next]) --indegree[j];
+  }
+}
+
+}  // namespace telecosim::master
