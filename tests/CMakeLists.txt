@@ -58,3 +58,8 @@ telecosim_add_test(controller_fmu_test
 telecosim_add_test(controller_allocation_test
   SOURCES controller/allocation_test.cpp
   LINK_LIBRARIES telecosim::controller)
+
+telecosim_add_test(master_test
+  SOURCES master/config_test.cpp master/execution_test.cpp master/metrics_test.cpp
+  LINK_LIBRARIES telecosim::master
+  FMUS first_order_lag joint_controller reference c_oscillator probe)

@@ -60,12 +60,38 @@ double InputSignal::level_integral(double a, double b) const {
 }
 
 double InputSignal::step_value(double t, double h) const {
-  double value = level_.empty() ? base_ : level_integral(t, t + h) / h;
+  double value = base_;
+  if (!level_.empty()) {
+    // Inside one linear piece the average is the midpoint value, exactly (and
+    // a constant is returned as is); only a cell containing a breakpoint is
+    // integrated.
+    bool breakpoint_inside = false;
+    for (const Breakpoint& p : level_) {
+      if (p.time_s > t && p.time_s < t + h) breakpoint_inside = true;
+    }
+    value = breakpoint_inside ? level_integral(t, t + h) / h : level_at(t + 0.5 * h);
+  }
   for (const Pulse& p : pulses_) {
+    if (p.begin_s <= t && p.end_s >= t + h) {
+      value += p.amplitude;  // the whole step is inside the pulse
+      continue;
+    }
     const double overlap = std::min(t + h, p.end_s) - std::max(t, p.begin_s);
     if (overlap > 0) value += p.amplitude * overlap / h;
   }
   return value;
+}
+
+double InputSignal::level_at(double x) const {
+  if (x < level_.front().time_s) return base_;
+  for (std::size_t i = 1; i < level_.size(); ++i) {
+    const Breakpoint& p = level_[i - 1];
+    const Breakpoint& q = level_[i];
+    if (x >= p.time_s && x < q.time_s) {
+      return p.value + (q.value - p.value) * (x - p.time_s) / (q.time_s - p.time_s);
+    }
+  }
+  return level_.back().value;
 }
 
 }  // namespace telecosim::master

@@ -37,6 +37,7 @@ class InputSignal {
     double amplitude;
   };
   [[nodiscard]] double level_integral(double a, double b) const;
+  [[nodiscard]] double level_at(double t) const;
 
   double base_;
   std::vector<Breakpoint> level_;  ///< sorted by time; equal times are jumps
