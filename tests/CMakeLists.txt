@@ -63,3 +63,10 @@ telecosim_add_test(master_test
   SOURCES master/config_test.cpp master/execution_test.cpp master/metrics_test.cpp
   LINK_LIBRARIES telecosim::master
   FMUS first_order_lag joint_controller reference c_oscillator probe)
+
+telecosim_add_test(cli_test
+  SOURCES master/cli_test.cpp
+  LINK_LIBRARIES telecosim::master
+  FMUS first_order_lag)
+add_dependencies(cli_test telecosim)
+target_compile_definitions(cli_test PRIVATE TELECOSIM_EXECUTABLE="$<TARGET_FILE:telecosim>")

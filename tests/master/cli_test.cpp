@@ -1,0 +1,163 @@
+// The telecosim executable end to end: exit codes, messages, files, signals.
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <thread>
+
+#include "master_test_util.hpp"
+#include "telecosim/master/csv_table.hpp"
+
+extern char** environ;
+
+namespace telecosim::master {
+namespace {
+
+using test::TempDir;
+using ::testing::HasSubstr;
+
+struct Result {
+  int exit_code;
+  std::string output;
+};
+
+/// Run telecosim with `args`, capturing stdout and stderr together.
+Result telecosim(const std::vector<std::string>& args, const TempDir& dir) {
+  const auto log = dir.path() / "out.txt";
+  std::string command = std::string(TELECOSIM_EXECUTABLE);
+  for (const std::string& a : args) command += " '" + a + "'";
+  command += " > '" + log.string() + "' 2>&1";
+  const int status = std::system(command.c_str());
+  std::ifstream in(log);
+  return {WEXITSTATUS(status), std::string((std::istreambuf_iterator<char>(in)), {})};
+}
+
+std::string lag_config(double stop, const std::string& extra = "") {
+  return "simulation: {stop_time_s: " + std::to_string(stop) +
+         ", step_size_s: 0.001}\n"
+         "components:\n  a:\n    fmu: " +
+         test::lag() +
+         "\n    parameters: {u: 1}\n"
+         "record: {file: r.csv, variables: [a.y, a.u, a.step_count]}\n" +
+         extra;
+}
+
+TEST(Cli, RunsAConfigAndPrintsMetrics) {
+  TempDir dir;
+  const auto config =
+      dir.write("c.yaml", lag_config(2.0, "metrics:\n  - {reference: a.u, measured: a.y}\n"));
+  const Result r = telecosim({"run", config.string(), "--set", "a.tau_s=0.2"}, dir);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("2000 steps to t = 2 s"));
+  EXPECT_THAT(r.output, HasSubstr("steady_state_error"));
+  const CsvTable t = read_csv(dir.path() / "r.csv");
+  EXPECT_NEAR(t.column("a.y").back(), 1 - std::exp(-2.0 / 0.2), 1e-12);  // the --set took effect
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "r.metrics.json"));
+}
+
+TEST(Cli, BadConfigsExitNonZeroNamingFileAndLineWithoutAResultsFile) {
+  TempDir dir;
+  const auto config = dir.write("bad.yaml", lag_config(1.0, "connections:\n  - a.yy -> a.u\n"));
+  const Result r = telecosim({"run", config.string()}, dir);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_THAT(
+      r.output,
+      HasSubstr(
+          "bad.yaml:8: component 'a' (FirstOrderLag) has no variable 'yy' (did you mean 'y'?)"));
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "r.csv"));
+  const Result v = telecosim({"validate", config.string()}, dir);
+  EXPECT_EQ(v.exit_code, 1);
+  const Result missing = telecosim({"run", (dir.path() / "nope.yaml").string()}, dir);
+  EXPECT_NE(missing.exit_code, 0);
+}
+
+TEST(Cli, CtrlCLeavesAValidCsvWithEveryCompletedStep) {
+  TempDir dir;
+  const auto config = dir.write("long.yaml", lag_config(1e6));
+  const std::string out = (dir.path() / "r.csv").string();
+  std::vector<std::string> args{TELECOSIM_EXECUTABLE, "run", config.string(), "--output", out};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ), 0);
+  // Wait until the run has written results, then interrupt it.
+  for (int i = 0;
+       i < 200 && (!std::filesystem::exists(out) || std::filesystem::file_size(out) < 200000);
+       ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  posix_spawn_file_actions_destroy(&actions);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const CsvTable t = read_csv(out);  // throws on a torn row
+  ASSERT_GT(t.rows(), 100u);
+  // Rows are consecutive steps: the step count output matches the row index.
+  const auto& steps = t.column("a.step_count");
+  for (std::size_t k = 0; k < steps.size(); ++k) ASSERT_EQ(steps[k], static_cast<double>(k));
+}
+
+TEST(Cli, InspectListsVariables) {
+  TempDir dir;
+  const Result r = telecosim({"inspect", TELECOSIM_FIRST_ORDER_LAG_FMU}, dir);
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_THAT(r.output, HasSubstr("FirstOrderLag (first_order_lag)"));
+  EXPECT_THAT(r.output, HasSubstr("tau_s"));
+  EXPECT_THAT(r.output, HasSubstr("get/set state yes"));
+}
+
+TEST(Cli, SimulatesOneFmuFromAnInputCsv) {
+  TempDir dir;
+  const auto inputs = dir.write("in.csv", "time,u\n0,0\n1,0\n1,2\n3,2\n");
+  const auto out = dir.path() / "sim.csv";
+  const Result r = telecosim(
+      {"simulate", TELECOSIM_FIRST_ORDER_LAG_FMU, "--inputs", inputs.string(), "--hold",
+       "--stop-time", "3", "--step", "0.01", "--set", "tau_s=0.5", "--output", out.string()},
+      dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const CsvTable t = read_csv(out);
+  // u = 2 from t = 1 (held): y(3) = 2 (1 - e^{-2/0.5}).
+  EXPECT_NEAR(t.column("y").back(), 2 * (1 - std::exp(-2.0 / 0.5)), 1e-9);
+  const auto bad = dir.write("bad.csv", "time,uu\n0,0\n");
+  const Result e =
+      telecosim({"simulate", TELECOSIM_FIRST_ORDER_LAG_FMU, "--inputs", bad.string()}, dir);
+  EXPECT_EQ(e.exit_code, 1);
+  EXPECT_THAT(e.output,
+              HasSubstr("column 'uu' is not a Real input of FirstOrderLag (did you mean 'u'?)"));
+}
+
+TEST(Cli, MetricsVerbReadsAResultsFile) {
+  TempDir dir;
+  const auto results =
+      dir.write("res.csv", "time [s],r [rad],y [rad]\n0,0,0\n1,1,0\n2,1,1\n3,1,1\n");
+  const auto json = dir.path() / "m.json";
+  const Result r = telecosim(
+      {"metrics", results.string(), "--ref", "r", "--meas", "y [rad]", "--json", json.string()},
+      dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("iae"));
+  std::ifstream in(json);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_THAT(text, HasSubstr("\"iae\": 1"));  // trapezoids: 0.5 + 0.5 + 0
+  const Result e = telecosim({"metrics", results.string(), "--ref", "rr", "--meas", "y"}, dir);
+  EXPECT_EQ(e.exit_code, 1);
+  EXPECT_THAT(e.output, HasSubstr("no column 'rr' (did you mean 'r'?)"));
+}
+
+}  // namespace
+}  // namespace telecosim::master
