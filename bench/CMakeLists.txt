@@ -10,3 +10,9 @@ target_compile_definitions(fmi_overhead_bench PRIVATE TELECOSIM_PROBE_FMU="${pro
 add_executable(controller_bench controller_bench.cpp)
 target_link_libraries(controller_bench PRIVATE telecosim::controller benchmark::benchmark)
 telecosim_warnings(controller_bench)
+
+add_executable(master_bench master_bench.cpp)
+target_link_libraries(master_bench PRIVATE telecosim::master)
+telecosim_warnings(master_bench)
+add_dependencies(master_bench first_order_lag_fmu)
+target_compile_definitions(master_bench PRIVATE TELECOSIM_FIRST_ORDER_LAG_FMU="${lag_fmu_file}")

@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <map>
 #include <set>
 
 #include "telecosim/fmu_import/error.hpp"
@@ -49,11 +50,15 @@ std::variant<double, int, bool, std::string> typed(const ScalarVariable& v, cons
 }  // namespace
 
 System::System(const Config& config) : config_(config) {
+  // One load (unpack, dlopen) per distinct FMU file, shared by its instances.
+  std::map<std::filesystem::path, std::shared_ptr<const fmu_import::Fmu>> loaded;
   for (const ComponentConfig& c : config_.components) {
     Component component;
     component.name = c.name;
     try {
-      component.fmu = fmu_import::Fmu::load(c.fmu);
+      auto& fmu = loaded[c.fmu];
+      if (!fmu) fmu = fmu_import::Fmu::load(c.fmu);
+      component.fmu = fmu;
       component.instance = std::make_unique<fmu_import::Instance>(component.fmu, c.name);
     } catch (const fmu_import::FmuError& e) {
       throw ConfigError(c.origin, "component '" + c.name + "': " + e.what());
