@@ -37,6 +37,7 @@ enable_testing()
 
 add_subdirectory(fmu_api)
 add_subdirectory(controller)
+add_subdirectory(plant)
 add_subdirectory(master)
 add_subdirectory(examples)
 

@@ -70,3 +70,10 @@ telecosim_add_test(cli_test
   FMUS first_order_lag)
 add_dependencies(cli_test telecosim)
 target_compile_definitions(cli_test PRIVATE TELECOSIM_EXECUTABLE="$<TARGET_FILE:telecosim>")
+
+telecosim_add_test(plant_test
+  SOURCES plant/multibody_model_test.cpp
+  LINK_LIBRARIES telecosim::plant)
+telecosim_uses_simbody(plant_test)
+target_compile_definitions(plant_test PRIVATE
+  TELECOSIM_TELEHANDLER_URDF="${PROJECT_SOURCE_DIR}/plant/resources/telehandler.urdf")

@@ -1,0 +1,25 @@
+# The telehandler twin: URDF (urdfdom) -> Simbody, joint non-linearities.
+find_package(Simbody CONFIG REQUIRED)
+find_package(urdfdom CONFIG REQUIRED PATHS /usr/lib/x86_64-linux-gnu/urdfdom/cmake)
+find_package(Eigen3 CONFIG REQUIRED)
+
+# Debian's Simbody is built without NDEBUG and its State changes layout with
+# it: every translation unit that includes Simbody headers must not define it.
+# Simbody 3.7's index types compare ambiguously under C++20's rewritten
+# operators, so those translation units are C++17.
+function(telecosim_uses_simbody target)
+  target_compile_options(${target} PRIVATE -UNDEBUG)
+  set_target_properties(${target} PROPERTIES CXX_STANDARD 17)
+  target_link_libraries(${target} PUBLIC SimTKsimbody SimTKmath SimTKcommon)
+  target_include_directories(${target} SYSTEM PUBLIC ${Simbody_INCLUDE_DIR})
+endfunction()
+
+add_library(telecosim_plant STATIC
+  src/robot_description.cpp
+  src/multibody_model.cpp)
+add_library(telecosim::plant ALIAS telecosim_plant)
+target_include_directories(telecosim_plant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(telecosim_plant SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(telecosim_plant PUBLIC Eigen3::Eigen PRIVATE ${urdfdom_LIBRARIES})
+telecosim_uses_simbody(telecosim_plant)
+telecosim_warnings(telecosim_plant)

@@ -1,0 +1,147 @@
+#include "telecosim/plant/multibody_model.hpp"
+
+#include <stdexcept>
+
+namespace telecosim::plant {
+namespace {
+
+SimTK::Rotation to_simtk(const Eigen::Matrix3d& R) {
+  SimTK::Mat33 m;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) m(i, j) = R(i, j);
+  }
+  return SimTK::Rotation(m, true);
+}
+
+SimTK::Vec3 to_simtk(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+SimTK::Transform to_simtk(const Eigen::Isometry3d& X) {
+  return SimTK::Transform(to_simtk(Eigen::Matrix3d(X.linear())),
+                          to_simtk(Eigen::Vector3d(X.translation())));
+}
+
+/// The rotation that takes `native` (a unit coordinate axis) onto `axis`.
+Eigen::Matrix3d align(const Eigen::Vector3d& native, const Eigen::Vector3d& axis) {
+  return Eigen::Quaterniond::FromTwoVectors(native, axis).toRotationMatrix();
+}
+
+SimTK::MassProperties mass_properties(const LinkDescription& l) {
+  // Simbody: inertia about the body origin; shift from the centre of mass.
+  SimTK::Mat33 I;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) I(i, j) = l.I_Lcm_L(i, j);
+  }
+  const SimTK::Vec3 com = to_simtk(l.p_LoLcm_L);
+  const SimTK::Inertia about_com(
+      SimTK::SymMat33(I(0, 0), I(1, 0), I(1, 1), I(2, 0), I(2, 1), I(2, 2)));
+  return SimTK::MassProperties(l.mass_kg, com, about_com.shiftFromMassCenter(com, l.mass_kg));
+}
+
+}  // namespace
+
+MultibodyModel::MultibodyModel(RobotDescription robot, const SimTK::Vec3& g_W)
+    : robot_(std::move(robot)), g_W_(g_W), matter_(system_), forces_(system_) {
+  link_bodies_.assign(robot_.links.size(), SimTK::GroundIndex);
+  joint_bodies_.assign(robot_.joints.size(), SimTK::GroundIndex);
+  for (std::size_t j = 0; j < robot_.joints.size(); ++j) {
+    const JointDescription& joint = robot_.joints[j];
+    const SimTK::MobilizedBody& parent = matter_.getMobilizedBody(link_bodies_[joint.parent_link]);
+    const SimTK::Body::Rigid body(mass_properties(robot_.links[joint.child_link]));
+    SimTK::MobilizedBodyIndex index;
+    switch (joint.type) {
+      case JointType::kRevolute:
+      case JointType::kContinuous: {
+        const Eigen::Matrix3d R = align(Eigen::Vector3d::UnitZ(), joint.axis_J);
+        Eigen::Isometry3d X_PF = joint.X_PJ;
+        X_PF.linear() = X_PF.linear() * R;
+        SimTK::MobilizedBody::Pin pin(const_cast<SimTK::MobilizedBody&>(parent), to_simtk(X_PF),
+                                      body, SimTK::Transform(to_simtk(R), SimTK::Vec3(0)));
+        index = pin.getMobilizedBodyIndex();
+        break;
+      }
+      case JointType::kPrismatic: {
+        const Eigen::Matrix3d R = align(Eigen::Vector3d::UnitX(), joint.axis_J);
+        Eigen::Isometry3d X_PF = joint.X_PJ;
+        X_PF.linear() = X_PF.linear() * R;
+        SimTK::MobilizedBody::Slider slider(const_cast<SimTK::MobilizedBody&>(parent),
+                                            to_simtk(X_PF), body,
+                                            SimTK::Transform(to_simtk(R), SimTK::Vec3(0)));
+        index = slider.getMobilizedBodyIndex();
+        break;
+      }
+      case JointType::kFixed: {
+        SimTK::MobilizedBody::Weld weld(const_cast<SimTK::MobilizedBody&>(parent),
+                                        to_simtk(joint.X_PJ), body, SimTK::Transform());
+        index = weld.getMobilizedBodyIndex();
+        break;
+      }
+    }
+    joint_bodies_[j] = index;
+    link_bodies_[joint.child_link] = index;
+  }
+  SimTK::Force::UniformGravity(forces_, matter_, g_W_);
+  system_.realizeTopology();
+  const SimTK::State& s = system_.getDefaultState();
+  joint_u_.resize(robot_.joints.size());
+  for (std::size_t j = 0; j < robot_.joints.size(); ++j) {
+    joint_u_[j] = matter_.getMobilizedBody(joint_bodies_[j]).getFirstUIndex(s);
+  }
+}
+
+SimTK::State MultibodyModel::make_state() {
+  SimTK::State s = system_.getDefaultState();
+  system_.realize(s, SimTK::Stage::Position);
+  return s;
+}
+
+double MultibodyModel::joint_position(const SimTK::State& s, std::size_t joint) const {
+  return joint_body(joint).getOneQ(s, SimTK::MobilizerQIndex(0));
+}
+
+void MultibodyModel::set_joint_position(SimTK::State& s, std::size_t joint, double value) const {
+  joint_body(joint).setOneQ(s, SimTK::MobilizerQIndex(0), value);
+}
+
+double MultibodyModel::joint_velocity(const SimTK::State& s, std::size_t joint) const {
+  return joint_body(joint).getOneU(s, SimTK::MobilizerUIndex(0));
+}
+
+void MultibodyModel::set_joint_velocity(SimTK::State& s, std::size_t joint, double value) const {
+  joint_body(joint).setOneU(s, SimTK::MobilizerUIndex(0), value);
+}
+
+SimTK::Vector_<SimTK::SpatialVec> MultibodyModel::gravity_body_forces(const SimTK::State& s) const {
+  SimTK::Vector_<SimTK::SpatialVec> f(matter_.getNumBodies(),
+                                      SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
+  for (SimTK::MobilizedBodyIndex b(1); b < matter_.getNumBodies(); ++b) {
+    const SimTK::MobilizedBody& body = matter_.getMobilizedBody(b);
+    const SimTK::MassProperties& mp = body.getBodyMassProperties(s);
+    const SimTK::Vec3 r_G = body.getBodyRotation(s) * mp.getMassCenter();
+    const SimTK::Vec3 F = mp.getMass() * g_W_;
+    f[b] = SimTK::SpatialVec(r_G % F, F);
+  }
+  return f;
+}
+
+SimTK::Vector MultibodyModel::holding_forces(
+    const SimTK::State& s, const SimTK::Vector_<SimTK::SpatialVec>& extra_body_forces) const {
+  SimTK::Vector_<SimTK::SpatialVec> body_forces = gravity_body_forces(s);
+  if (extra_body_forces.size() == body_forces.size()) body_forces += extra_body_forces;
+  // Residual of M udot + C(u) - applied at u = 0, udot = 0: minus the applied
+  // generalised forces, i.e. what the actuators must supply to hold still.
+  SimTK::Vector residual;
+  SimTK::State still = s;
+  still.updU() = 0;
+  system_.realize(still, SimTK::Stage::Velocity);
+  matter_.calcResidualForceIgnoringConstraints(still, SimTK::Vector(still.getNU(), 0.0),
+                                               body_forces, SimTK::Vector(still.getNU(), 0.0),
+                                               residual);
+  SimTK::Vector per_joint(static_cast<int>(robot_.joints.size()), 0.0);
+  for (std::size_t j = 0; j < robot_.joints.size(); ++j) {
+    if (robot_.joints[j].type != JointType::kFixed)
+      per_joint[static_cast<int>(j)] = residual[joint_u_[j]];
+  }
+  return per_joint;
+}
+
+}  // namespace telecosim::plant
