@@ -15,6 +15,7 @@ function(telecosim_uses_simbody target)
 endfunction()
 
 add_library(telecosim_plant STATIC
+  src/joint_laws.cpp
   src/robot_description.cpp
   src/multibody_model.cpp)
 add_library(telecosim::plant ALIAS telecosim_plant)
