@@ -17,10 +17,13 @@ endfunction()
 add_library(telecosim_plant STATIC
   src/joint_laws.cpp
   src/robot_description.cpp
-  src/multibody_model.cpp)
+  src/multibody_model.cpp
+  src/twin_parameters.cpp
+  src/twin.cpp)
 add_library(telecosim::plant ALIAS telecosim_plant)
 target_include_directories(telecosim_plant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(telecosim_plant SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(telecosim_plant PUBLIC Eigen3::Eigen PRIVATE ${urdfdom_LIBRARIES})
+find_package(yaml-cpp CONFIG REQUIRED)
+target_link_libraries(telecosim_plant PUBLIC Eigen3::Eigen PRIVATE ${urdfdom_LIBRARIES} yaml-cpp)
 telecosim_uses_simbody(telecosim_plant)
 telecosim_warnings(telecosim_plant)

@@ -39,7 +39,8 @@ SimTK::MassProperties mass_properties(const LinkDescription& l) {
 
 }  // namespace
 
-MultibodyModel::MultibodyModel(RobotDescription robot, const SimTK::Vec3& g_W)
+MultibodyModel::MultibodyModel(RobotDescription robot, const SimTK::Vec3& g_W,
+                               const std::vector<std::vector<std::size_t>>& coupled_joints)
     : robot_(std::move(robot)), g_W_(g_W), matter_(system_), forces_(system_) {
   link_bodies_.assign(robot_.links.size(), SimTK::GroundIndex);
   joint_bodies_.assign(robot_.joints.size(), SimTK::GroundIndex);
@@ -79,7 +80,23 @@ MultibodyModel::MultibodyModel(RobotDescription robot, const SimTK::Vec3& g_W)
     joint_bodies_[j] = index;
     link_bodies_[joint.child_link] = index;
   }
+  for (const std::vector<std::size_t>& group : coupled_joints) {
+    for (std::size_t k = 1; k < group.size(); ++k) {
+      // f(q_first, q_k) = q_k - q_first = 0
+      SimTK::Vector coefficients(3);
+      coefficients[0] = -1;
+      coefficients[1] = 1;
+      coefficients[2] = 0;
+      SimTK::Array_<SimTK::MobilizedBodyIndex> bodies{joint_bodies_[group[0]],
+                                                      joint_bodies_[group[k]]};
+      SimTK::Array_<SimTK::MobilizerQIndex> coordinates{SimTK::MobilizerQIndex(0),
+                                                        SimTK::MobilizerQIndex(0)};
+      SimTK::Constraint::CoordinateCoupler(matter_, new SimTK::Function::Linear(coefficients),
+                                           bodies, coordinates);
+    }
+  }
   SimTK::Force::UniformGravity(forces_, matter_, g_W_);
+  discrete_ = std::make_unique<SimTK::Force::DiscreteForces>(forces_, matter_);
   system_.realizeTopology();
   const SimTK::State& s = system_.getDefaultState();
   joint_u_.resize(robot_.joints.size());

@@ -20,6 +20,7 @@
 
 #include <Simbody.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -30,7 +31,10 @@ namespace telecosim::plant {
 class MultibodyModel {
  public:
   /// @param g_W gravity in the world (root) frame [m/s^2].
-  explicit MultibodyModel(RobotDescription robot, const SimTK::Vec3& g_W = {0, 0, -9.80665});
+  /// @param coupled_joints groups of joints that move together: for each
+  ///   group, constraints q_k = q_first (CoordinateCoupler) for the others.
+  explicit MultibodyModel(RobotDescription robot, const SimTK::Vec3& g_W = {0, 0, -9.80665},
+                          const std::vector<std::vector<std::size_t>>& coupled_joints = {});
   MultibodyModel(const MultibodyModel&) = delete;
   MultibodyModel& operator=(const MultibodyModel&) = delete;
 
@@ -40,6 +44,9 @@ class MultibodyModel {
   [[nodiscard]] SimTK::SimbodyMatterSubsystem& upd_matter() { return matter_; }
   [[nodiscard]] SimTK::GeneralForceSubsystem& forces() { return forces_; }
   [[nodiscard]] const SimTK::Vec3& gravity() const { return g_W_; }
+  /// Mobility and body forces set before each realization (actuators,
+  /// friction, payload).
+  [[nodiscard]] const SimTK::Force::DiscreteForces& discrete_forces() const { return *discrete_; }
 
   /// The mobilized body of URDF joint `joint` (its child link).
   [[nodiscard]] const SimTK::MobilizedBody& joint_body(std::size_t joint) const {
@@ -81,6 +88,7 @@ class MultibodyModel {
   std::vector<SimTK::MobilizedBodyIndex> link_bodies_;
   std::vector<SimTK::MobilizedBodyIndex> joint_bodies_;
   std::vector<SimTK::UIndex> joint_u_;
+  std::unique_ptr<SimTK::Force::DiscreteForces> discrete_;
 };
 
 }  // namespace telecosim::plant

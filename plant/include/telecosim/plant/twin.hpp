@@ -1,0 +1,102 @@
+#pragma once
+/// @file
+/// The telehandler twin: the Simbody multibody model of the URDF driven by
+/// one hydraulic actuator per joint-space axis through the joint
+/// non-linearities of the paper's section 4.3.
+///
+/// Per axis (units of the axis; docs/twin.md has the equations):
+///   drive command c in [-1, 1] -> int8 drive vector -> c_q = k/127
+///   velocity demand        v_d = c_q v_max
+///   hydraulic effort       d tau/dt = sat(beta (v_d - v_m); +-r_max)   (4b)
+///                          tau = sat(tau; +-tau_max)                   (4a)
+///   motor side             J_m dv_m/dt = tau - B_m v_m - tau_t         (2)
+///   transmission           tau_t = K_m dz(q_m - q; delta_b)            (2, dead zone)
+///   re-engagement          velocities jump by Newton's law, eq. 1
+///   link side (Simbody)    generalised force tau_t - B_l v + f(v) + tau_ext,
+///                          f the Stribeck friction of eq. 3 with a true
+///                          stiction region (the joint is locked while the
+///                          effort it needs to stay still is below tau_s)
+/// Integration: fixed physics step h (physics_step_s) by semi-implicit Euler
+/// on the whole state; Simbody computes the constrained accelerations. All
+/// of the twin's memory is in TwinState, so save/restore is exact.
+///
+/// Simbody types stay in twin.cpp: this header is usable from C++20 code.
+
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "telecosim/plant/robot_description.hpp"
+#include "telecosim/plant/twin_parameters.hpp"
+
+namespace telecosim::plant {
+
+inline constexpr std::size_t kTwinAxes = 7;
+
+/// Everything that evolves; a plain vector of numbers for FMU state.
+struct TwinState {
+  std::vector<double> q;  ///< URDF joint positions
+  std::vector<double> u;  ///< URDF joint velocities
+  std::array<double, kTwinAxes> motor_position{};
+  std::array<double, kTwinAxes> motor_velocity{};
+  std::array<double, kTwinAxes> effort{};  ///< hydraulic effort tau
+  std::array<double, kTwinAxes> stall_time_s{};
+  std::array<bool, kTwinAxes> stuck{};   ///< in the stiction region (locked)
+  std::array<bool, kTwinAxes> in_gap{};  ///< inside the backlash gap
+  std::array<bool, kTwinAxes> saturated{};
+  double time_s = 0;
+  bool fault = false;
+};
+
+class Twin {
+ public:
+  /// @throws std::runtime_error if an axis names a joint that the URDF lacks.
+  Twin(RobotDescription robot, TwinParameters parameters);
+  ~Twin();
+  Twin(const Twin&) = delete;
+  Twin& operator=(const Twin&) = delete;
+
+  /// Put the machine at rest at `axis_positions` in static equilibrium: the
+  /// links still, the hydraulics holding the gravity load (effort = holding
+  /// effort, transmission twisted accordingly). Resets everything else.
+  void set_configuration(const std::array<double, kTwinAxes>& axis_positions, double payload_kg);
+
+  /// Inputs, held until changed. A non-finite value sets `fault`.
+  void set_command(std::size_t axis, double command);
+  void set_payload(double mass_kg);
+  void set_external_effort(std::size_t axis, double effort);
+
+  /// Advance by `steps` physics steps.
+  void advance(long steps);
+
+  [[nodiscard]] double axis_position(std::size_t axis) const;
+  [[nodiscard]] double axis_velocity(std::size_t axis) const;
+  [[nodiscard]] double measured_position(std::size_t axis) const;
+  [[nodiscard]] bool saturated(std::size_t axis) const { return state_.saturated[axis]; }
+  [[nodiscard]] bool stalled(std::size_t axis) const { return state_.stall_time_s[axis] > 0.5; }
+  [[nodiscard]] bool fault() const { return state_.fault; }
+  [[nodiscard]] const TwinState& state() const { return state_; }
+  /// @throws std::invalid_argument if the sizes do not match this model.
+  void set_state(const TwinState& state);
+  [[nodiscard]] double effort(std::size_t axis) const { return state_.effort[axis]; }
+  [[nodiscard]] double transmission_effort(std::size_t axis) const;
+  [[nodiscard]] const TwinParameters& parameters() const { return parameters_; }
+  [[nodiscard]] TwinParameters& mutable_parameters() { return parameters_; }
+  [[nodiscard]] const RobotDescription& robot() const;
+
+  /// Kinetic + gravitational potential energy of the links plus the motor
+  /// sides' kinetic and the transmissions' elastic energy [J].
+  [[nodiscard]] double mechanical_energy() const;
+  /// Effective inertia of the links seen by an axis at the current state.
+  [[nodiscard]] double link_inertia(std::size_t axis) const;
+  /// Holding effort of each axis against gravity (and payload) at rest.
+  [[nodiscard]] std::array<double, kTwinAxes> holding_efforts() const;
+
+ private:
+  class Impl;
+  std::unique_ptr<Impl> impl_;
+  TwinParameters parameters_;
+  TwinState state_;
+};
+
+}  // namespace telecosim::plant

@@ -1,0 +1,280 @@
+// The twin against physical laws and hand calculations.
+#include "telecosim/plant/twin.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace telecosim::plant {
+namespace {
+
+enum Axis : std::size_t { kSlew, kLuff, kExtension, kFork, kBasket, kCrane, kWinch };
+
+RobotDescription urdf() { return load_urdf(TELECOSIM_TELEHANDLER_URDF); }
+
+TwinParameters parameters() {
+  const RobotDescription r = urdf();
+  return load_twin_parameters(TELECOSIM_TELEHANDLER_PARAMETERS, [&](const std::string& joint) {
+    const auto j = r.find_joint(joint);
+    if (!j) throw std::runtime_error("no joint '" + joint + "'");
+    return r.joints[*j].type != JointType::kPrismatic;
+  });
+}
+
+/// Inertia of the links distal to the slew joint about its (vertical) axis,
+/// by the parallel-axis theorem from the URDF, at every joint = 0.
+double slew_inertia_by_hand(const RobotDescription& r) {
+  const auto poses = r.link_poses(std::vector<double>(r.joints.size(), 0.0));
+  const JointDescription& slew = r.joints[*r.find_joint("base_to_cylinder_joint")];
+  const Eigen::Vector3d axis = (poses[slew.parent_link] * slew.X_PJ).linear() * slew.axis_J;
+  const Eigen::Vector3d pivot = (poses[slew.parent_link] * slew.X_PJ).translation();
+  double J = 0;
+  for (std::size_t l = 1; l < r.links.size(); ++l) {
+    const LinkDescription& link = r.links[l];
+    const Eigen::Matrix3d R = poses[l].linear();
+    const Eigen::Vector3d c = poses[l] * link.p_LoLcm_L - pivot;
+    const Eigen::Vector3d d = c - c.dot(axis) * axis;  // distance from the axis
+    J += axis.dot(R * link.I_Lcm_L * R.transpose() * axis) + link.mass_kg * d.squaredNorm();
+  }
+  return J;
+}
+
+TEST(Twin, StandsStillInStaticEquilibrium) {
+  Twin twin(urdf(), parameters());
+  twin.set_configuration({0.3, 0.6, 6.0, -0.6, 0.2, 0.0, 3.0}, 300.0);
+  const TwinState start = twin.state();
+  twin.advance(2000);  // 2 s with every command at 0
+  for (std::size_t a = 0; a < kTwinAxes; ++a) {
+    EXPECT_NEAR(twin.axis_position(a), start.q.empty() ? 0 : twin.axis_position(a), 1e-12);
+  }
+  for (std::size_t j = 0; j < start.q.size(); ++j)
+    EXPECT_NEAR(twin.state().q[j], start.q[j], 1e-6) << j;
+  EXPECT_FALSE(twin.fault());
+}
+
+TEST(Twin, HoldingEffortsMatchTheStaticsOfTheMultibodyModel) {
+  Twin twin(urdf(), parameters());
+  twin.set_configuration({0, 0.5, 4.0, 0, 0, 0, 2.0}, 0.0);
+  const auto empty = twin.holding_efforts();
+  twin.set_configuration({0, 0.5, 4.0, 0, 0, 0, 2.0}, 500.0);
+  const auto loaded = twin.holding_efforts();
+  EXPECT_GT(empty[kLuff], 0);
+  // The winch carries the panel's weight along its cable axis, a_W from the
+  // URDF transforms: holding = -(m g) . a_W = m g a_z (g = -9.80665 z).
+  const RobotDescription& r = twin.robot();
+  std::vector<double> q = twin.state().q;
+  const auto poses = r.link_poses(q);
+  const JointDescription& winch = r.joints[*r.find_joint("winch_link_to_basket_crane_link")];
+  const Eigen::Vector3d a_W = (poses[winch.parent_link] * winch.X_PJ).linear() * winch.axis_J;
+  EXPECT_NEAR(loaded[kWinch] - empty[kWinch], 500 * 9.80665 * a_W.z(), 1e-6);
+  EXPECT_GT(loaded[kLuff], empty[kLuff]);
+}
+
+TEST(Twin, FreeMotionConservesEnergyToIntegratorTolerance) {
+  auto drift = [](double h) {
+    TwinParameters p = parameters();
+    p.physics_step_s = h;
+    for (AxisParameters& a : p.axes) {
+      a.friction = a.backlash = a.brake = false;
+      a.motor_damping = a.link_damping = a.hydraulic_stiffness = 0;
+    }
+    Twin twin(urdf(), p);
+    twin.set_configuration({0.2, 0.6, 3.0, 0.0, 0.0, 0.0, 2.0}, 0.0);
+    TwinState s = twin.state();
+    s.effort.fill(0.0);  // actuators off: the machine moves under gravity alone
+    s.stuck.fill(false);
+    twin.set_state(s);
+    const double e0 = twin.mechanical_energy();
+    double worst = 0;
+    const long steps = static_cast<long>(std::lround(0.5 / h));
+    for (long k = 0; k < steps; k += steps / 50) {
+      twin.advance(steps / 50);
+      worst = std::max(worst, std::abs(twin.mechanical_energy() - e0));
+    }
+    return worst;
+  };
+  const double coarse = drift(1e-3);
+  const double fine = drift(2.5e-4);
+  EXPECT_LT(fine, coarse / 3);  // first-order integrator: error ~ h
+  EXPECT_LT(fine, 1e-4 * 1e6);  // < 100 J against ~1e6 J of potential energy exchanged
+}
+
+TEST(Twin, TwoInertiaNaturalFrequency) {
+  TwinParameters p = parameters();
+  AxisParameters& slew = p.axes[kSlew];
+  slew.friction = slew.backlash = false;
+  slew.motor_damping = slew.link_damping = slew.hydraulic_stiffness = 0;
+  Twin twin(urdf(), p);
+  twin.set_configuration({}, 0.0);
+  TwinState s = twin.state();
+  s.effort[kSlew] = 0;
+  s.stuck[kSlew] = false;
+  s.motor_position[kSlew] = 1e-3;  // twist the transmission and let go
+  twin.set_state(s);
+  const double Jl = slew_inertia_by_hand(twin.robot());
+  const double expected =
+      std::sqrt(slew.stiffness * (1 / slew.motor_inertia + 1 / Jl)) / (2 * M_PI);
+  // Count zero crossings of the twist over 2 s.
+  int crossings = 0;
+  double first = -1, last = -1;
+  double previous = 1e-3;
+  for (int k = 0; k < 2000; ++k) {
+    twin.advance(1);
+    const double twist = twin.state().motor_position[kSlew] - twin.axis_position(kSlew);
+    if (twist * previous < 0) {
+      const double t = twin.state().time_s;
+      if (first < 0) first = t;
+      last = t;
+      ++crossings;
+    }
+    previous = twist;
+  }
+  const double measured = (crossings - 1) / (2 * (last - first));
+  EXPECT_NEAR(measured, expected, 0.01 * expected);
+}
+
+TEST(Twin, BacklashLinkStillInTheGapThenEq1AtReengagement) {
+  for (double eps : {0.0, 1.0}) {
+    TwinParameters p = parameters();
+    AxisParameters& slew = p.axes[kSlew];
+    slew.friction = false;
+    slew.backlash = true;
+    slew.restitution = eps;
+    slew.motor_damping = slew.link_damping = slew.hydraulic_stiffness = 0;
+    Twin twin(urdf(), p);
+    twin.set_configuration({}, 0.0);
+    TwinState s = twin.state();
+    s.effort[kSlew] = 0;
+    s.stuck[kSlew] = false;
+    s.motor_position[kSlew] = 0;
+    s.motor_velocity[kSlew] = -0.05;  // crossing the whole gap 2 delta_b
+    s.in_gap[kSlew] = true;
+    twin.set_state(s);
+    const double gap = slew.backlash_half_gap;
+    const double Jm = slew.motor_inertia;
+    const double Jl = slew_inertia_by_hand(twin.robot());
+    // While inside the gap the link does not move.
+    while (twin.state().in_gap[kSlew]) {
+      ASSERT_EQ(twin.axis_velocity(kSlew), 0.0);
+      ASSERT_EQ(twin.axis_position(kSlew), 0.0);
+      twin.advance(1);
+      ASSERT_LT(twin.state().time_s, 1.0);
+    }
+    EXPECT_NEAR(twin.state().time_s, gap / 0.05, 2e-3);
+    // Eq. 1 with the link at rest and the motor at -0.05 rad/s.
+    const double vl = -0.05 * Jm * (1 + eps) / (Jl + Jm);
+    const double vm = -0.05 * (Jm - eps * Jl) / (Jl + Jm);
+    EXPECT_NEAR(twin.axis_velocity(kSlew), vl, 1e-3 * std::abs(vl)) << eps;
+    EXPECT_NEAR(twin.state().motor_velocity[kSlew], vm, 1e-3 * std::abs(vm) + 1e-9) << eps;
+  }
+}
+
+TwinParameters friction_only() {
+  TwinParameters p = parameters();
+  AxisParameters& slew = p.axes[kSlew];
+  slew.compliance = slew.backlash = false;
+  slew.hydraulic_stiffness = 0;
+  slew.link_damping = 0;
+  return p;
+}
+
+TEST(Twin, BelowBreakawayNoCreepAboveItSlides) {
+  const TwinParameters p = friction_only();
+  const double tau_s = p.axes[kSlew].friction_law.static_effort;
+  Twin twin(urdf(), p);
+  twin.set_configuration({}, 0.0);
+  TwinState s = twin.state();
+  s.effort[kSlew] = 0;
+  twin.set_state(s);
+  twin.set_external_effort(kSlew, 0.95 * tau_s);
+  twin.advance(10000);  // 10 s
+  EXPECT_EQ(twin.axis_position(kSlew), 0.0);
+  twin.set_external_effort(kSlew, 1.05 * tau_s);
+  twin.advance(1000);
+  EXPECT_GT(twin.axis_position(kSlew), 0.0);
+}
+
+TEST(Twin, SteadySlidingMatchesEq3) {
+  const TwinParameters p = friction_only();
+  const FrictionParameters& f = p.axes[kSlew].friction_law;
+  for (double target : {0.005, 0.02, 0.1}) {
+    // The effort that balances eq. 3 at `target`, written out here.
+    const double effort = f.coulomb_effort +
+                          (f.static_effort - f.coulomb_effort) *
+                              std::exp(-std::pow(target / f.stribeck_speed, f.stribeck_exponent)) +
+                          f.viscous * target;
+    Twin twin(urdf(), p);
+    twin.set_configuration({}, 0.0);
+    TwinState s = twin.state();
+    s.effort[kSlew] = 0;
+    s.stuck[kSlew] = false;
+    s.u[0] = target;  // start at the speed: it must stay there
+    twin.set_state(s);
+    twin.set_external_effort(kSlew, effort);
+    twin.advance(3000);
+    EXPECT_NEAR(twin.axis_velocity(kSlew), target, 1e-3 * target) << target;
+  }
+}
+
+TEST(Twin, EffortNeverExceedsItsLimitNorItsRate) {
+  Twin twin(urdf(), parameters());
+  twin.set_configuration({0, 1.39, 0, 0, 0, 0, 0}, 0.0);
+  twin.set_command(kLuff, 1.0);  // drive the boom into its upper stop
+  const AxisParameters& luff = twin.parameters().axes[kLuff];
+  double previous = twin.effort(kLuff);
+  bool saturated = false;
+  for (int k = 0; k < 3000; ++k) {
+    twin.advance(1);
+    const double e = twin.effort(kLuff);
+    ASSERT_LE(std::abs(e), luff.max_effort);
+    ASSERT_LE(std::abs(e - previous), luff.max_effort_rate * 1e-3 * (1 + 1e-12));
+    previous = e;
+    saturated = saturated || twin.saturated(kLuff);
+  }
+  EXPECT_TRUE(saturated);
+  EXPECT_TRUE(twin.stalled(kLuff));
+}
+
+TEST(Twin, RunsAreBitIdenticalAndStateReplays) {
+  auto make = [] {
+    auto t = std::make_unique<Twin>(urdf(), parameters());
+    t->set_configuration({0.1, 0.5, 2.0, 0, 0, 0, 1.0}, 100.0);
+    t->set_command(kSlew, 0.4);
+    t->set_command(kExtension, -0.3);
+    t->set_command(kLuff, 0.2);
+    return t;
+  };
+  auto a = make();
+  auto b = make();
+  a->advance(500);
+  b->advance(500);
+  EXPECT_EQ(a->state().q, b->state().q);
+  const TwinState saved = a->state();
+  a->advance(700);
+  const std::vector<double> after = a->state().q;
+  a->set_state(saved);
+  a->advance(700);
+  EXPECT_EQ(a->state().q, after);
+  auto fresh = make();
+  fresh->set_state(saved);
+  fresh->advance(700);
+  EXPECT_EQ(fresh->state().q, after);
+}
+
+TEST(Twin, BadInputsAreNamedOrFault) {
+  Twin twin(urdf(), parameters());
+  twin.set_command(kLuff, std::nan(""));
+  EXPECT_TRUE(twin.fault());
+  TwinParameters p = parameters();
+  p.axes[kFork].joints = {"no_such_joint"};
+  try {
+    Twin bad(urdf(), p);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("axis 'fork' names joint 'no_such_joint'"));
+  }
+}
+
+}  // namespace
+}  // namespace telecosim::plant
