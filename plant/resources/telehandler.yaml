@@ -3,7 +3,7 @@
 # names: revolute axes use rad, rad/s, N.m; prismatic ones m, m/s, N.
 # Values are plausible for an MRT 2260-class machine (docs/twin.md), chosen
 # so that the paper's Table 1 gains are sensible; calibrate against logs.
-physics_step_s: 0.001
+physics_step_s: 0.002
 payload_link: winch_link
 
 axes:

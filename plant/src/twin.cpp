@@ -27,6 +27,8 @@ class Twin::Impl {
     }
     mobility_forces_ = SimTK::Vector(state_.getNU(), 0.0);
     locked_.fill(false);
+    coupling_stiffness_ = p.section_coupling_stiffness;
+    coupling_damping_ = p.section_coupling_damping;
   }
 
   /// Check the axis map against the URDF, then build the model with the
@@ -40,20 +42,7 @@ class Twin::Impl {
         }
       }
     }
-    auto groups = couplings(r, p);
-    return std::make_unique<MultibodyModel>(std::move(r), SimTK::Vec3(0, 0, -9.80665), groups);
-  }
-
-  static std::vector<std::vector<std::size_t>> couplings(const RobotDescription& r,
-                                                         const TwinParameters& p) {
-    std::vector<std::vector<std::size_t>> groups;
-    for (const AxisParameters& a : p.axes) {
-      if (a.joints.size() < 2) continue;
-      std::vector<std::size_t> g;
-      for (const std::string& j : a.joints) g.push_back(*r.find_joint(j));
-      groups.push_back(g);
-    }
-    return groups;
+    return std::make_unique<MultibodyModel>(std::move(r), SimTK::Vec3(0, 0, -9.80665));
   }
 
   std::unique_ptr<MultibodyModel> model_holder_;
@@ -66,10 +55,8 @@ class Twin::Impl {
   double payload_kg_ = 0;
   SimTK::Vector mobility_forces_;
   std::array<bool, kTwinAxes> locked_{};
-
-  const SimTK::MobilizedBody& first_body(std::size_t axis) const {
-    return model_.joint_body(axis_joints_[axis][0]);
-  }
+  double coupling_stiffness_ = 0;
+  double coupling_damping_ = 0;
 
   double position(std::size_t axis) const {
     double q = 0;
@@ -89,22 +76,37 @@ class Twin::Impl {
   void apply_locks(const std::array<bool, kTwinAxes>& want) {
     for (std::size_t a = 0; a < kTwinAxes; ++a) {
       if (want[a] == locked_[a]) continue;
-      if (want[a]) {
-        set_velocity(a, 0.0);
-        first_body(a).lock(state_, SimTK::Motion::Velocity);
-      } else {
-        first_body(a).unlock(state_);
+      if (want[a]) set_velocity(a, 0.0);
+      for (std::size_t j : axis_joints_[a]) {
+        if (want[a]) {
+          model_.joint_body(j).lock(state_, SimTK::Motion::Velocity);
+        } else {
+          model_.joint_body(j).unlock(state_);
+        }
       }
       locked_[a] = want[a];
     }
   }
 
   /// Mobility forces: `axis_force` on every joint of each axis (the power of
-  /// an axis force F on the summed position is F times the summed velocity).
+  /// an axis force F on the summed position is F times the summed velocity),
+  /// plus the stiff spring-damper that keeps the sections of a multi-joint
+  /// axis together (q_k = q_first), cheaper than a Simbody constraint.
   void set_forces(const std::array<double, kTwinAxes>& axis_force) {
     mobility_forces_ = 0;
     for (std::size_t a = 0; a < kTwinAxes; ++a) {
-      for (std::size_t j : axis_joints_[a]) mobility_forces_[model_.mobility(j)] += axis_force[a];
+      const auto& joints = axis_joints_[a];
+      for (std::size_t j : joints) mobility_forces_[model_.mobility(j)] += axis_force[a];
+      const std::size_t first = joints[0];
+      for (std::size_t k = 1; k < joints.size(); ++k) {
+        const double stretch =
+            model_.joint_position(state_, joints[k]) - model_.joint_position(state_, first);
+        const double rate =
+            model_.joint_velocity(state_, joints[k]) - model_.joint_velocity(state_, first);
+        const double f = -coupling_stiffness_ * stretch - coupling_damping_ * rate;
+        mobility_forces_[model_.mobility(joints[k])] += f;
+        mobility_forces_[model_.mobility(first)] -= f;
+      }
     }
     model_.discrete_forces().setAllMobilityForces(state_, mobility_forces_);
     model_.discrete_forces().clearAllBodyForces(state_);
@@ -253,6 +255,13 @@ double Twin::mechanical_energy() const {
          m.model_.link_body(*m.payload_link_).getBodyOriginLocation(m.state_);
   }
   for (std::size_t a = 0; a < kTwinAxes; ++a) {
+    const auto& joints = m.axis_joints_[a];
+    for (std::size_t k = 1; k < joints.size(); ++k) {
+      const double d = state_.q[joints[k]] - state_.q[joints[0]];
+      e += 0.5 * parameters_.section_coupling_stiffness * d * d;
+    }
+  }
+  for (std::size_t a = 0; a < kTwinAxes; ++a) {
     const AxisParameters& p = parameters_.axes[a];
     if (!p.compliance) continue;
     e += 0.5 * p.motor_inertia * state_.motor_velocity[a] * state_.motor_velocity[a];
@@ -322,9 +331,11 @@ void Twin::advance(long steps) {
       const AxisParameters& p = parameters_.axes[a];
       const bool braked = p.brake && drive_fraction(quantise_drive(m.command_[a])) == 0;
       if (!s.stuck[a] || braked) continue;
-      const double needed = lock_forces[m.model_.mobility(m.axis_joints_[a][0])] /
-                            static_cast<double>(m.axis_joints_[a].size());
-      if (std::abs(needed) > static_limit[a]) s.stuck[a] = false;
+      double needed = 0;
+      for (std::size_t j : m.axis_joints_[a]) {
+        needed = std::max(needed, std::abs(lock_forces[m.model_.mobility(j)]));
+      }
+      if (needed > static_limit[a]) s.stuck[a] = false;
     }
     // Semi-implicit Euler: velocities first, positions with the new velocities.
     for (std::size_t a = 0; a < kTwinAxes; ++a) {
@@ -337,12 +348,10 @@ void Twin::advance(long steps) {
     }
     SimTK::Vector& u = m.state_.updU();
     for (std::size_t a = 0; a < kTwinAxes; ++a) {
-      const auto& joints = m.axis_joints_[a];
-      const double first =
-          m.locked_[a] ? 0.0
-                       : u[m.model_.mobility(joints[0])] + h * udot[m.model_.mobility(joints[0])];
-      for (std::size_t j : joints)
-        u[m.model_.mobility(j)] = first;  // coupled sections move together
+      for (std::size_t j : m.axis_joints_[a]) {
+        const SimTK::UIndex ui = m.model_.mobility(j);
+        u[ui] = m.locked_[a] ? 0.0 : u[ui] + h * udot[ui];
+      }
     }
     SimTK::Vector& q = m.state_.updQ();
     for (std::size_t j = 0; j < nq; ++j) {

@@ -58,12 +58,23 @@ TwinParameters load_twin_parameters(
   TwinParameters t;
   for (const auto& entry : root) {
     const std::string key = entry.first.as<std::string>();
-    if (key != "physics_step_s" && key != "payload_link" && key != "axes") {
-      r.fail(entry.first, "unknown key '" + key + "' (valid: axes, payload_link, physics_step_s)");
+    if (key != "physics_step_s" && key != "payload_link" && key != "axes" &&
+        key != "section_coupling_stiffness_N_m" && key != "section_coupling_damping_Ns_m") {
+      r.fail(entry.first, "unknown key '" + key +
+                              "' (valid: axes, payload_link, physics_step_s, "
+                              "section_coupling_stiffness_N_m, section_coupling_damping_Ns_m)");
     }
   }
   if (root["physics_step_s"]) t.physics_step_s = r.number(root["physics_step_s"], "physics_step_s");
   if (!(t.physics_step_s > 0)) r.fail(root["physics_step_s"], "physics_step_s must be > 0");
+  if (root["section_coupling_stiffness_N_m"]) {
+    t.section_coupling_stiffness =
+        r.number(root["section_coupling_stiffness_N_m"], "section_coupling_stiffness_N_m");
+  }
+  if (root["section_coupling_damping_Ns_m"]) {
+    t.section_coupling_damping =
+        r.number(root["section_coupling_damping_Ns_m"], "section_coupling_damping_Ns_m");
+  }
   if (root["payload_link"]) t.payload_link = root["payload_link"].as<std::string>();
   const YAML::Node axes = root["axes"];
   if (!axes || !axes.IsMap()) r.fail(root, "'axes' must map axis names to their parameters");

@@ -75,8 +75,9 @@ TEST(Twin, FreeMotionConservesEnergyToIntegratorTolerance) {
   auto drift = [](double h) {
     TwinParameters p = parameters();
     p.physics_step_s = h;
+    p.section_coupling_damping = 0;
     for (AxisParameters& a : p.axes) {
-      a.friction = a.backlash = a.brake = false;
+      a.friction = a.backlash = false;  // the crane keeps its brake: a lock does no work
       a.motor_damping = a.link_damping = a.hydraulic_stiffness = 0;
     }
     Twin twin(urdf(), p);
@@ -84,6 +85,7 @@ TEST(Twin, FreeMotionConservesEnergyToIntegratorTolerance) {
     TwinState s = twin.state();
     s.effort.fill(0.0);  // actuators off: the machine moves under gravity alone
     s.stuck.fill(false);
+    s.stuck[kCrane] = true;
     twin.set_state(s);
     const double e0 = twin.mechanical_energy();
     double worst = 0;
@@ -228,7 +230,8 @@ TEST(Twin, EffortNeverExceedsItsLimitNorItsRate) {
     twin.advance(1);
     const double e = twin.effort(kLuff);
     ASSERT_LE(std::abs(e), luff.max_effort);
-    ASSERT_LE(std::abs(e - previous), luff.max_effort_rate * 1e-3 * (1 + 1e-12));
+    ASSERT_LE(std::abs(e - previous),
+              luff.max_effort_rate * twin.parameters().physics_step_s * (1 + 1e-12));
     previous = e;
     saturated = saturated || twin.saturated(kLuff);
   }

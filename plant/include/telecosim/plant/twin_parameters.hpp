@@ -46,6 +46,10 @@ struct AxisParameters {
 
 struct TwinParameters {
   double physics_step_s = 1e-3;
+  /// Spring-damper that keeps the sections of a multi-joint axis (the
+  /// telescope) moving together: q_k - q_first is pulled to 0 [N/m, N.s/m].
+  double section_coupling_stiffness = 1e8;
+  double section_coupling_damping = 2e5;
   std::string payload_link;
   std::vector<AxisParameters> axes;  ///< in the order of kAxes (controller/axes.hpp)
 };
