@@ -27,3 +27,6 @@ find_package(yaml-cpp CONFIG REQUIRED)
 target_link_libraries(telecosim_plant PUBLIC Eigen3::Eigen PRIVATE ${urdfdom_LIBRARIES} yaml-cpp)
 telecosim_uses_simbody(telecosim_plant)
 telecosim_warnings(telecosim_plant)
+
+telecosim_add_fmu(NAME telehandler_twin SOURCES fmu/telehandler_twin.cpp
+                  LINK_LIBRARIES telecosim::plant RESOURCES resources)

@@ -1,0 +1,265 @@
+/// @file
+/// telehandler_twin.fmu: the Simbody twin behind the axis contract of
+/// DESIGN.md section 4 (the same variables as the CAN hardware component).
+///
+/// Timing: fmi2DoStep(t, H) applies the inputs set before the step over
+/// [t, t + H] in H / physics_step_s physics steps (H must be a whole multiple
+/// of the physics step: otherwise fmi2Error names both); outputs are the
+/// state at t + H. qd.<axis> is the backward difference of the encoder
+/// reading over the communication step (the shortest angle on the
+/// single-turn basket encoder).
+
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "telecosim/fmu/slave.hpp"
+#include "telecosim/plant/twin.hpp"
+
+namespace telecosim::fmu {
+namespace {
+
+namespace pl = telecosim::plant;
+
+struct AxisName {
+  const char* name;
+  bool revolute;
+};
+constexpr std::array<AxisName, 7> kAxes{{{"slew", true},
+                                         {"luff", true},
+                                         {"extension", false},
+                                         {"fork", true},
+                                         {"basket", true},
+                                         {"crane", true},
+                                         {"winch", false}}};
+constexpr std::array<const char*, 9> kJoints{
+    "base_to_cylinder_joint",          "cylinder_to_arm1_joint",
+    "arm_link1_to_arm2_joint",         "arm_link2_to_arm3_joint",
+    "arm_link3_to_arm4_joint",         "arm_link4_to_armFork_joint",
+    "basket_link_to_armFork_joint",    "basket_crane_link_to_basket_link",
+    "winch_link_to_basket_crane_link"};
+constexpr std::array<double, 7> kInitialPose{0.0, 0.3, 2.0, -0.3, 0.0, 0.0, 1.0};
+
+constexpr fmi2ValueReference kCmd = 0, kTauExt = 10, kQ = 20, kQd = 30, kInitial = 40,
+                             kJoint = 50, kPayload = 100;
+constexpr fmi2ValueReference kSaturated = 0, kStalled = 10, kFault = 20, kReady = 21,
+                             kEnableFriction = 30, kEnableBacklash = 31, kEnableCompliance = 32;
+constexpr fmi2ValueReference kUrdfFile = 0, kParameterFile = 1;
+
+fmi2ValueReference at(fmi2ValueReference block, std::size_t i) {
+  return block + static_cast<fmi2ValueReference>(i);
+}
+
+class TelehandlerTwin final : public Slave {
+ public:
+  explicit TelehandlerTwin(const SlaveContext& context) : Slave(context) {}
+
+ protected:
+  void DoExitInitializationMode() override {
+    build();
+    for (std::size_t a = 0; a < kAxes.size(); ++a) previous_measured_[a] = twin_->measured_position(a);
+    write_outputs(0.0);
+  }
+
+  StepResult DoStep(double, double step_s) override {
+    const double h = twin_->parameters().physics_step_s;
+    const double ratio = step_s / h;
+    const long steps = std::lround(ratio);
+    if (steps < 1 || std::abs(ratio - static_cast<double>(steps)) > 1e-9 * ratio) {
+      throw std::invalid_argument("communication step " + std::to_string(step_s) +
+                                  " s is not a whole multiple of the twin's physics step " +
+                                  std::to_string(h) + " s");
+    }
+    for (std::size_t a = 0; a < kAxes.size(); ++a) {
+      twin_->set_command(a, real(at(kCmd, a)));
+      twin_->set_external_effort(a, real(at(kTauExt, a)));
+    }
+    twin_->set_payload(real(kPayload));
+    twin_->advance(steps);
+    write_outputs(step_s);
+    return StepResult::ok();
+  }
+
+  void DoReset() override { twin_.reset(); }
+
+  void DoSaveState(StateWriter& w) const override {
+    w.write(twin_ != nullptr);
+    if (!twin_) return;
+    const pl::TwinState& s = twin_->state();
+    w.write_vector(s.q);
+    w.write_vector(s.u);
+    w.write(s.motor_position);
+    w.write(s.motor_velocity);
+    w.write(s.effort);
+    w.write(s.stall_time_s);
+    w.write(s.stuck);
+    w.write(s.in_gap);
+    w.write(s.saturated);
+    w.write(s.time_s);
+    w.write(s.fault);
+    w.write(previous_measured_);
+  }
+
+  void DoLoadState(StateReader& r) override {
+    if (!r.read<bool>()) {
+      twin_.reset();
+      return;
+    }
+    if (!twin_) build();  // from the restored parameters
+    pl::TwinState s;
+    s.q = r.read_vector<double>();
+    s.u = r.read_vector<double>();
+    s.motor_position = r.read<decltype(s.motor_position)>();
+    s.motor_velocity = r.read<decltype(s.motor_velocity)>();
+    s.effort = r.read<decltype(s.effort)>();
+    s.stall_time_s = r.read<decltype(s.stall_time_s)>();
+    s.stuck = r.read<decltype(s.stuck)>();
+    s.in_gap = r.read<decltype(s.in_gap)>();
+    s.saturated = r.read<decltype(s.saturated)>();
+    s.time_s = r.read<double>();
+    s.fault = r.read<bool>();
+    previous_measured_ = r.read<decltype(previous_measured_)>();
+    twin_->set_state(s);
+    twin_->set_payload(real(kPayload));
+  }
+
+ private:
+  std::filesystem::path resource(fmi2ValueReference vr, const char* fallback) {
+    const std::string& given = string(vr);
+    if (!given.empty()) return given;
+    if (resource_directory().empty()) {
+      throw std::runtime_error(std::string("no resource location: set ") +
+                               (vr == kUrdfFile ? "urdf_file" : "parameter_file"));
+    }
+    return resource_directory() / fallback;
+  }
+
+  void build() {
+    pl::RobotDescription robot = pl::load_urdf(resource(kUrdfFile, "telehandler.urdf"));
+    const pl::RobotDescription& r = robot;
+    pl::TwinParameters p = pl::load_twin_parameters(
+        resource(kParameterFile, "telehandler.yaml"), [&](const std::string& joint) {
+          const auto j = r.find_joint(joint);
+          if (!j) throw std::runtime_error("the URDF has no joint '" + joint + "'");
+          return r.joints[*j].type != pl::JointType::kPrismatic;
+        });
+    for (pl::AxisParameters& a : p.axes) {
+      a.friction = a.friction && boolean(kEnableFriction);
+      a.backlash = a.backlash && boolean(kEnableBacklash);
+      a.compliance = a.compliance && boolean(kEnableCompliance);
+    }
+    for (std::size_t j = 0; j < kJoints.size(); ++j) joint_index_[j] = robot.find_joint(kJoints[j]);
+    twin_ = std::make_unique<pl::Twin>(std::move(robot), std::move(p));
+    std::array<double, 7> initial{};
+    for (std::size_t a = 0; a < kAxes.size(); ++a) initial[a] = real(at(kInitial, a));
+    twin_->set_configuration(initial, real(kPayload));
+  }
+
+  void write_outputs(double step_s) {
+    constexpr double kPi = 3.14159265358979323846;
+    for (std::size_t a = 0; a < kAxes.size(); ++a) {
+      const double q = twin_->measured_position(a);
+      double dq = q - previous_measured_[a];
+      if (twin_->parameters().axes[a].encoder.single_turn) dq = std::remainder(dq, 2 * kPi);
+      real(at(kQ, a)) = q;
+      real(at(kQd, a)) = step_s > 0 ? dq / step_s : 0.0;
+      previous_measured_[a] = q;
+      set_boolean(at(kSaturated, a), twin_->saturated(a));
+      set_boolean(at(kStalled, a), twin_->stalled(a));
+    }
+    for (std::size_t j = 0; j < kJoints.size(); ++j) {
+      real(at(kJoint, j)) = joint_index_[j] ? twin_->state().q[*joint_index_[j]] : 0.0;
+    }
+    set_boolean(kFault, twin_->fault());
+    set_boolean(kReady, !twin_->fault());
+    if (twin_->fault()) log(fmi2Warning, "logStatusWarning", "twin fault: non-finite state or input");
+  }
+
+  std::unique_ptr<pl::Twin> twin_;
+  std::array<double, 7> previous_measured_{};
+  std::array<std::optional<std::size_t>, 9> joint_index_{};
+};
+
+std::vector<Variable> variables() {
+  std::vector<Variable> v;
+  for (std::size_t a = 0; a < kAxes.size(); ++a) {
+    const std::string n = kAxes[a].name;
+    const std::string unit = kAxes[a].revolute ? "rad" : "m";
+    Variable cmd = real_input("cmd." + n, at(kCmd, a), 0.0, "1",
+                              "drive command, -1..1 = full valve either way (int8-quantised)");
+    cmd.min = -1;
+    cmd.max = 1;
+    v.push_back(cmd);
+    v.push_back(real_input("tau_ext." + n, at(kTauExt, a), 0.0, kAxes[a].revolute ? "N.m" : "N",
+                           "external disturbance effort on the axis"));
+    v.push_back(real_output("q." + n, at(kQ, a), unit, "measured position (encoder)"));
+    v.push_back(real_output("qd." + n, at(kQd, a), unit + "/s", "velocity estimate"));
+    v.push_back(real_parameter("initial." + n, at(kInitial, a), kInitialPose[a], unit,
+                               "initial position (static equilibrium)"));
+    v.push_back(Variable{.name = "saturated." + n,
+                         .value_reference = at(kSaturated, a),
+                         .type = VariableType::kBoolean,
+                         .causality = Causality::kOutput,
+                         .variability = Variability::kDiscrete,
+                         .description = "actuator effort at its limit (eq. 4a)"});
+    v.push_back(Variable{.name = "stalled." + n,
+                         .value_reference = at(kStalled, a),
+                         .type = VariableType::kBoolean,
+                         .causality = Causality::kOutput,
+                         .variability = Variability::kDiscrete,
+                         .description = "commanded but not moving for 0.5 s"});
+  }
+  for (std::size_t j = 0; j < kJoints.size(); ++j) {
+    v.push_back(real_output(std::string("joint.") + kJoints[j], at(kJoint, j),
+                            j == 2 || j == 3 || j == 4 || j == 8 ? "m" : "rad",
+                            "URDF joint position (for visualisation)"));
+  }
+  Variable payload = real_input("payload_mass_kg", kPayload, 0.0, "kg",
+                                "mass hanging on the hook (engages/releases the panel)");
+  payload.min = 0;
+  payload.max = 10000;
+  v.push_back(payload);
+  v.push_back(boolean_output("fault", kFault, "non-finite state or input; outputs frozen"));
+  v.push_back(boolean_output("ready", kReady, "initialised and not faulted"));
+  for (const auto& [name, vr, what] :
+       {std::tuple{"enable_friction", kEnableFriction, "Stribeck friction and stiction (eq. 3)"},
+        std::tuple{"enable_backlash", kEnableBacklash, "backlash with restitution (eq. 1)"},
+        std::tuple{"enable_compliance", kEnableCompliance, "two-inertia compliance (eq. 2)"}}) {
+    v.push_back(Variable{.name = name,
+                         .value_reference = vr,
+                         .type = VariableType::kBoolean,
+                         .causality = Causality::kParameter,
+                         .variability = Variability::kFixed,
+                         .start = true,
+                         .description = std::string(what) + " on the axes that have it"});
+  }
+  v.push_back(string_parameter("urdf_file", kUrdfFile, "",
+                               "URDF of the machine; empty = resources/telehandler.urdf"));
+  v.push_back(string_parameter("parameter_file", kParameterFile, "",
+                               "axis parameters (YAML); empty = resources/telehandler.yaml"));
+  return v;
+}
+
+}  // namespace
+
+const ModelInfo& model_info() {
+  static const ModelInfo info(ModelDefinition{
+      .model_name = "TelehandlerTwin",
+      .model_identifier = "telehandler_twin",
+      .description = "Simbody twin of a rotating telehandler with joint non-linearities",
+      .author = "telecosim",
+      .version = "1.0",
+      .capabilities = {.can_handle_variable_communication_step_size = true,
+                       .can_get_and_set_fmu_state = true,
+                       .can_serialize_fmu_state = true},
+      .default_experiment = {.start_time_s = 0.0, .step_size_s = 0.01},
+      .variables = variables()});
+  return info;
+}
+
+std::unique_ptr<Slave> create_slave(const SlaveContext& context) {
+  return std::make_unique<TelehandlerTwin>(context);
+}
+
+}  // namespace telecosim::fmu
