@@ -78,3 +78,8 @@ telecosim_uses_simbody(plant_test)
 target_compile_definitions(plant_test PRIVATE
   TELECOSIM_TELEHANDLER_URDF="${PROJECT_SOURCE_DIR}/plant/resources/telehandler.urdf"
   TELECOSIM_TELEHANDLER_PARAMETERS="${PROJECT_SOURCE_DIR}/plant/resources/telehandler.yaml")
+
+telecosim_add_test(twin_fmu_test
+  SOURCES plant/twin_fmu_test.cpp
+  LINK_LIBRARIES telecosim::fmu_import
+  FMUS telehandler_twin)

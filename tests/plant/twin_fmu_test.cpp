@@ -1,0 +1,116 @@
+// telehandler_twin.fmu through its C API.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "telecosim/fmu_import/error.hpp"
+#include "telecosim/fmu_import/instance.hpp"
+
+namespace telecosim::fmu_import {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::shared_ptr<const Fmu> twin_fmu() {
+  static const auto fmu = Fmu::load(TELECOSIM_TELEHANDLER_TWIN_FMU);
+  return fmu;
+}
+
+void initialise(Instance& i) {
+  i.setup_experiment(0.0);
+  i.enter_initialization_mode();
+  i.exit_initialization_mode();
+}
+
+TEST(TwinFmu, DescriptionFollowsTheStandardAndTheAxisContract) {
+  const auto& md = twin_fmu()->description();
+  EXPECT_TRUE(check_model_description(md).empty());
+  for (const char* axis : {"slew", "luff", "extension", "fork", "basket", "crane", "winch"}) {
+    for (const char* prefix : {"cmd.", "q.", "qd.", "tau_ext.", "saturated.", "stalled."}) {
+      EXPECT_NE(md.find(std::string(prefix) + axis), nullptr) << prefix << axis;
+    }
+  }
+  EXPECT_NE(md.find("payload_mass_kg"), nullptr);
+  EXPECT_NE(md.find("joint.cylinder_to_arm1_joint"), nullptr);
+}
+
+TEST(TwinFmu, StartsInStaticEquilibriumAndHoldsWithZeroCommands) {
+  Instance twin(twin_fmu(), "twin");
+  twin.set_real("initial.luff", 0.5);
+  twin.set_real("payload_mass_kg", 300);
+  initialise(twin);
+  const double q0 = twin.get_real("q.luff");
+  EXPECT_NEAR(q0, 0.5, 1e-4);  // encoder resolution
+  for (int n = 0; n < 200; ++n) ASSERT_EQ(twin.do_step(n * 0.01, 0.01), fmi2OK);
+  EXPECT_NEAR(twin.get_real("q.luff"), q0, 2e-4);
+  EXPECT_NEAR(twin.get_real("joint.cylinder_to_arm1_joint"), 0.5, 1e-4);
+  EXPECT_TRUE(twin.get_boolean(twin.value_reference("ready", fmi2::VariableType::kBoolean)));
+}
+
+TEST(TwinFmu, ACommandMovesTheAxisTheRightWay) {
+  Instance twin(twin_fmu(), "twin");
+  initialise(twin);
+  const double q0 = twin.get_real("q.slew");
+  twin.set_real("cmd.slew", 0.5);
+  for (int n = 0; n < 300; ++n) ASSERT_EQ(twin.do_step(n * 0.01, 0.01), fmi2OK);
+  EXPECT_GT(twin.get_real("q.slew"), q0 + 0.1);         // 0.1 rad/s demanded for 3 s
+  EXPECT_LT(twin.get_real("q.slew"), q0 + 0.3 * 1.01);
+  EXPECT_GT(twin.get_real("qd.slew"), 0.05);
+}
+
+TEST(TwinFmu, StepSizeMustBeAWholeNumberOfPhysicsSteps) {
+  Instance twin(twin_fmu(), "twin");
+  initialise(twin);
+  try {
+    (void)twin.do_step(0.0, 0.003);
+    FAIL();
+  } catch (const FmiCallError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("not a whole multiple of the twin's physics step"));
+  }
+}
+
+TEST(TwinFmu, SerialisedStateReplaysBitIdenticallyInAFreshInstance) {
+  std::vector<fmi2Byte> bytes;
+  std::vector<double> expected;
+  {
+    Instance twin(twin_fmu(), "a");
+    initialise(twin);
+    twin.set_real("cmd.luff", 0.4);
+    twin.set_real("cmd.extension", -0.2);
+    for (int n = 0; n < 50; ++n) ASSERT_EQ(twin.do_step(n * 0.01, 0.01), fmi2OK);
+    bytes = twin.serialize(twin.get_state());
+    for (int n = 50; n < 120; ++n) {
+      ASSERT_EQ(twin.do_step(n * 0.01, 0.01), fmi2OK);
+      expected.push_back(twin.get_real("q.luff"));
+      expected.push_back(twin.get_real("joint.arm_link1_to_arm2_joint"));
+    }
+  }
+  Instance fresh(twin_fmu(), "b");
+  initialise(fresh);
+  fresh.set_state(fresh.deserialize(bytes));
+  std::vector<double> replay;
+  for (int n = 50; n < 120; ++n) {
+    ASSERT_EQ(fresh.do_step(n * 0.01, 0.01), fmi2OK);
+    replay.push_back(fresh.get_real("q.luff"));
+    replay.push_back(fresh.get_real("joint.arm_link1_to_arm2_joint"));
+  }
+  EXPECT_EQ(replay, expected);
+}
+
+TEST(TwinFmu, BadFilesAndOutOfRangeCommandsAreNamed) {
+  Instance twin(twin_fmu(), "twin");
+  twin.set_string(twin.value_reference("urdf_file", fmi2::VariableType::kString), "/no/such.urdf");
+  twin.setup_experiment(0.0);
+  twin.enter_initialization_mode();
+  EXPECT_THROW(twin.exit_initialization_mode(), FmiCallError);
+  EXPECT_THAT(twin.last_problem(), HasSubstr("/no/such.urdf: cannot open the URDF"));
+  Instance ok(twin_fmu(), "ok");
+  initialise(ok);
+  ok.set_real("cmd.luff", 1.7);  // clamped with a warning
+  EXPECT_THAT(ok.last_problem(), HasSubstr("variable 'cmd.luff': value 1.7 is outside [-1, 1]"));
+  EXPECT_THROW(ok.set_real("cmd.luff", std::nan("")), FmiCallError);
+}
+
+}  // namespace
+}  // namespace telecosim::fmu_import
