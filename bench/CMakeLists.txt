@@ -16,3 +16,10 @@ target_link_libraries(master_bench PRIVATE telecosim::master)
 telecosim_warnings(master_bench)
 add_dependencies(master_bench first_order_lag_fmu)
 target_compile_definitions(master_bench PRIVATE TELECOSIM_FIRST_ORDER_LAG_FMU="${lag_fmu_file}")
+
+add_executable(twin_bench twin_bench.cpp)
+target_link_libraries(twin_bench PRIVATE telecosim::plant)
+telecosim_warnings(twin_bench)
+target_compile_definitions(twin_bench PRIVATE
+  TELECOSIM_TELEHANDLER_URDF="${PROJECT_SOURCE_DIR}/plant/resources/telehandler.urdf"
+  TELECOSIM_TELEHANDLER_PARAMETERS="${PROJECT_SOURCE_DIR}/plant/resources/telehandler.yaml")

@@ -34,15 +34,15 @@ constexpr std::array<AxisName, 7> kAxes{{{"slew", true},
                                          {"crane", true},
                                          {"winch", false}}};
 constexpr std::array<const char*, 9> kJoints{
-    "base_to_cylinder_joint",          "cylinder_to_arm1_joint",
-    "arm_link1_to_arm2_joint",         "arm_link2_to_arm3_joint",
-    "arm_link3_to_arm4_joint",         "arm_link4_to_armFork_joint",
-    "basket_link_to_armFork_joint",    "basket_crane_link_to_basket_link",
+    "base_to_cylinder_joint",         "cylinder_to_arm1_joint",
+    "arm_link1_to_arm2_joint",        "arm_link2_to_arm3_joint",
+    "arm_link3_to_arm4_joint",        "arm_link4_to_armFork_joint",
+    "basket_link_to_armFork_joint",   "basket_crane_link_to_basket_link",
     "winch_link_to_basket_crane_link"};
 constexpr std::array<double, 7> kInitialPose{0.0, 0.3, 2.0, -0.3, 0.0, 0.0, 1.0};
 
-constexpr fmi2ValueReference kCmd = 0, kTauExt = 10, kQ = 20, kQd = 30, kInitial = 40,
-                             kJoint = 50, kPayload = 100;
+constexpr fmi2ValueReference kCmd = 0, kTauExt = 10, kQ = 20, kQd = 30, kInitial = 40, kJoint = 50,
+                             kPayload = 100;
 constexpr fmi2ValueReference kSaturated = 0, kStalled = 10, kFault = 20, kReady = 21,
                              kEnableFriction = 30, kEnableBacklash = 31, kEnableCompliance = 32;
 constexpr fmi2ValueReference kUrdfFile = 0, kParameterFile = 1;
@@ -58,7 +58,8 @@ class TelehandlerTwin final : public Slave {
  protected:
   void DoExitInitializationMode() override {
     build();
-    for (std::size_t a = 0; a < kAxes.size(); ++a) previous_measured_[a] = twin_->measured_position(a);
+    for (std::size_t a = 0; a < kAxes.size(); ++a)
+      previous_measured_[a] = twin_->measured_position(a);
     write_outputs(0.0);
   }
 
@@ -173,7 +174,8 @@ class TelehandlerTwin final : public Slave {
     }
     set_boolean(kFault, twin_->fault());
     set_boolean(kReady, !twin_->fault());
-    if (twin_->fault()) log(fmi2Warning, "logStatusWarning", "twin fault: non-finite state or input");
+    if (twin_->fault())
+      log(fmi2Warning, "logStatusWarning", "twin fault: non-finite state or input");
   }
 
   std::unique_ptr<pl::Twin> twin_;

@@ -54,7 +54,7 @@ TEST(TwinFmu, ACommandMovesTheAxisTheRightWay) {
   const double q0 = twin.get_real("q.slew");
   twin.set_real("cmd.slew", 0.5);
   for (int n = 0; n < 300; ++n) ASSERT_EQ(twin.do_step(n * 0.01, 0.01), fmi2OK);
-  EXPECT_GT(twin.get_real("q.slew"), q0 + 0.1);         // 0.1 rad/s demanded for 3 s
+  EXPECT_GT(twin.get_real("q.slew"), q0 + 0.1);  // 0.1 rad/s demanded for 3 s
   EXPECT_LT(twin.get_real("q.slew"), q0 + 0.3 * 1.01);
   EXPECT_GT(twin.get_real("qd.slew"), 0.05);
 }
