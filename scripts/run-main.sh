@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Installs every dependency, builds, and runs the main job: the most complete
-# end-to-end loop that exists today (reference -> joint controller -> plant
-# stand-in), once with each controller. Results go to results/.
+# Installs every dependency, builds, and runs the main job: the luff step
+# response on the telehandler twin (examples/step_response.yaml), once with
+# the PID and once with the FOPID-P, printing each run's metrics. Results go
+# to results/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -11,6 +12,6 @@ cmake --build --preset default -j "$(nproc)"
 mkdir -p results
 for algorithm in pid fopid_p; do
   echo "== ${algorithm}"
-  build/default/master/telecosim run examples/lag_loop.yaml \
-    --set ctrl.algorithm="${algorithm}" --output "results/lag_loop_${algorithm}.csv"
+  build/default/master/telecosim run examples/step_response.yaml \
+    --set ctrl.algorithm="${algorithm}" --output "results/step_response_${algorithm}.csv"
 done
