@@ -12,6 +12,8 @@ add_library(telecosim_master STATIC
   src/csv_table.cpp
   src/execution.cpp
   src/metrics.cpp
+  src/frequency_response.cpp
+  src/comparison.cpp
   src/single_fmu.cpp)
 add_library(telecosim::master ALIAS telecosim_master)
 target_include_directories(telecosim_master PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -8,11 +8,14 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "telecosim/fmu_import/instance.hpp"
+#include "telecosim/master/comparison.hpp"
 #include "telecosim/master/config.hpp"
 #include "telecosim/master/csv_table.hpp"
 #include "telecosim/master/execution.hpp"
+#include "telecosim/master/frequency_response.hpp"
 #include "telecosim/master/metrics.hpp"
 #include "telecosim/master/single_fmu.hpp"
 #include "telecosim/master/system.hpp"
@@ -224,13 +227,92 @@ int main(int argc, char** argv) {
   metrics_cmd->add_option("--json", json, "write the metrics as JSON");
   metrics_cmd->add_option("--csv", csv, "write the metrics as CSV");
 
+  std::vector<std::string> compare_configs;
+  std::string algorithms_text = "pid,fopid_p";
+  std::string output_dir = "results";
+  std::vector<std::string> compare_sets;
+  auto* compare_cmd = app.add_subcommand(
+      "compare", "run scenarios once per controller and print a Table-2-style comparison");
+  compare_cmd->add_option("configs", compare_configs, "scenario configs (with a 'metrics' section)")
+      ->required();
+  compare_cmd->add_option("--algorithms", algorithms_text, "comma-separated (default pid,fopid_p)");
+  compare_cmd->add_option("--set", compare_sets, "override a parameter in every run");
+  compare_cmd->add_option("--output-dir", output_dir, "where the result CSVs go (default results)");
+
+  std::string fr_config, fr_parameter, fr_input, fr_output, fr_frequencies,
+      fr_out = "results/bode.csv";
+  double fr_settle_periods = 3, fr_periods = 4;
+  auto* fr_cmd = app.add_subcommand(
+      "freqresp", "closed-loop gain and phase from runs at a set of sine frequencies");
+  fr_cmd->add_option("config", fr_config, "a config whose reference is a sine")->required();
+  fr_cmd
+      ->add_option("--frequency-parameter", fr_parameter,
+                   "the sine's frequency parameter, e.g. ref.signal.luff.frequency_hz")
+      ->required();
+  fr_cmd->add_option("--input", fr_input, "reference variable")->required();
+  fr_cmd->add_option("--output", fr_output, "measured variable")->required();
+  fr_cmd->add_option("--frequencies", fr_frequencies, "comma-separated [Hz]")->required();
+  fr_cmd->add_option("--algorithms", algorithms_text, "comma-separated (default pid,fopid_p)");
+  fr_cmd->add_option("--settle-periods", fr_settle_periods, "periods ignored first (default 3)");
+  fr_cmd->add_option("--periods", fr_periods, "periods analysed (default 4)");
+  fr_cmd->add_option("--out", fr_out, "CSV: algorithm,frequency_hz,gain_db,phase_deg");
+
   CLI11_PARSE(app, argc, argv);
+  auto split = [](const std::string& text) {
+    std::vector<std::string> parts;
+    std::stringstream in(text);
+    std::string part;
+    while (std::getline(in, part, ',')) {
+      if (!part.empty()) parts.push_back(part);
+    }
+    return parts;
+  };
   try {
     if (*run_cmd) {
       if (run_cmd->count("--real-time") && !real_time) real_time = 1.0;
       return run_config(config_path, sets, stop_time, output, real_time, false);
     }
     if (*validate_cmd) return run_config(validate_path, {}, {}, "", {}, true);
+    if (*compare_cmd) {
+      std::vector<fs::path> files(compare_configs.begin(), compare_configs.end());
+      const auto algorithms = split(algorithms_text);
+      fs::create_directories(output_dir);
+      const auto rows = compare(files, algorithms, compare_sets, output_dir);
+      std::printf("%s", format_table(rows, algorithms).c_str());
+      return 0;
+    }
+    if (*fr_cmd) {
+      const auto algorithms = split(algorithms_text);
+      if (fs::path(fr_out).has_parent_path())
+        fs::create_directories(fs::path(fr_out).parent_path());
+      std::ofstream out(fr_out);
+      out << "algorithm,frequency_hz,gain_db,phase_deg\n";
+      std::printf("%-10s %12s %10s %10s\n", "algorithm", "f [Hz]", "gain [dB]", "phase [deg]");
+      for (const std::string& algorithm : algorithms) {
+        for (const std::string& f_text : split(fr_frequencies)) {
+          const double f = std::stod(f_text);
+          Config config = load_config(fr_config);
+          apply_override(config, config.comparison.controller + ".algorithm=" + algorithm);
+          apply_override(config, fr_parameter + "=" + f_text);
+          config.stop_time = config.start_time + from_seconds((fr_settle_periods + fr_periods) / f);
+          config.record.file = fs::absolute(fr_out).parent_path() /
+                               ("freqresp_" + algorithm + "_" + f_text + ".csv");
+          config.metrics.clear();
+          config.record.variables = {fr_input, fr_output};
+          System system(config);
+          const RunReport report = run(system);
+          if (!report.ok) throw std::runtime_error(report.error);
+          const CsvTable t = read_csv(config.record.file);
+          const FrequencyPoint p =
+              estimate_frequency_response(t.column("time"), t.column(fr_input), t.column(fr_output),
+                                          f, to_seconds(config.start_time) + fr_settle_periods / f);
+          std::printf("%-10s %12g %10.2f %10.1f\n", algorithm.c_str(), f, p.gain_db, p.phase_deg);
+          out << algorithm << "," << f << "," << p.gain_db << "," << p.phase_deg << "\n";
+        }
+      }
+      std::printf("wrote %s\n", fr_out.c_str());
+      return 0;
+    }
     if (*inspect_cmd) return inspect(fmu_path);
     if (*sim_cmd) {
       single.fmu = single_fmu;

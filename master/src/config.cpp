@@ -133,7 +133,7 @@ Config load_config(const fs::path& path) {
   c.file = file;
   if (!root.IsMap()) r.fail(root, "the config must be a mapping");
   r.keys(root, "the config",
-         {"simulation", "components", "connections", "events", "record", "metrics"});
+         {"simulation", "components", "connections", "events", "record", "metrics", "comparison"});
 
   const YAML::Node sim = root["simulation"];
   if (!sim) r.fail(root, "missing 'simulation'");
@@ -184,9 +184,15 @@ Config load_config(const fs::path& path) {
     if (const YAML::Node p = entry.second["parameters"]) {
       if (!p.IsMap()) r.fail(p, "'parameters' must be a mapping");
       for (const auto& param : p) {
-        comp.parameters.push_back({param.first.as<std::string>(),
-                                   r.text(param.second, param.first.as<std::string>()),
-                                   r.at(param.first)});
+        const std::string name = param.first.as<std::string>();
+        std::string value = r.text(param.second, name);
+        // Parameters named *_file are paths: relative ones are relative to
+        // the config file, like every other path in it.
+        if (name.size() > 5 && name.ends_with("_file") && !value.empty() &&
+            fs::path(value).is_relative()) {
+          value = (file.parent_path() / value).lexically_normal().string();
+        }
+        comp.parameters.push_back({name, value, r.at(param.first)});
       }
     }
     c.components.push_back(std::move(comp));
@@ -271,6 +277,18 @@ Config load_config(const fs::path& path) {
       c.metrics.push_back(std::move(m));
     }
   }
+  if (const YAML::Node cmp = root["comparison"]) {
+    r.keys(cmp, "comparison", {"title", "controller", "paper"});
+    if (cmp["title"]) c.comparison.title = r.text(cmp["title"], "title");
+    if (cmp["controller"]) c.comparison.controller = r.text(cmp["controller"], "controller");
+    if (const YAML::Node paper = cmp["paper"]) {
+      if (!paper.IsMap()) r.fail(paper, "'paper' maps algorithm names to values");
+      for (const auto& e : paper) {
+        c.comparison.paper[e.first.as<std::string>()] = r.number(e.second, "paper");
+      }
+    }
+  }
+  if (c.comparison.title.empty()) c.comparison.title = file.stem().string();
   for (const std::string& name : c.order) {
     if (!names.contains(name)) {
       throw ConfigError(c.simulation_origin, "order names unknown component '" + name + "'");

@@ -76,6 +76,14 @@ struct MetricsConfig {
   Origin origin;
 };
 
+/// Optional `comparison` section: how `telecosim compare` labels this
+/// scenario and the paper's normalised values to print beside ours.
+struct ComparisonConfig {
+  std::string title;
+  std::string controller = "ctrl";      ///< the component whose `algorithm` is switched
+  std::map<std::string, double> paper;  ///< algorithm -> the paper's Table 2 value
+};
+
 struct Config {
   std::filesystem::path file;
   SimDuration start_time{0};
@@ -89,7 +97,7 @@ struct Config {
   std::vector<EventConfig> events;
   RecordConfig record;
   std::vector<MetricsConfig> metrics;
-  std::filesystem::path metrics_file;  ///< optional JSON output of in-run metrics
+  ComparisonConfig comparison;
 };
 
 /// Read and check a config file: YAML syntax, known keys (unknown ones are
