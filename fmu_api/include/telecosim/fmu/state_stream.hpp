@@ -72,7 +72,7 @@ class StateReader {
     const auto size = read<std::uint64_t>();
     if (size > remaining() / sizeof(T)) throw std::runtime_error("serialized state is truncated");
     std::vector<T> values(size);
-    std::memcpy(values.data(), take(size * sizeof(T)), size * sizeof(T));
+    if (size > 0) std::memcpy(values.data(), take(size * sizeof(T)), size * sizeof(T));
     return values;
   }
 

@@ -1,0 +1,113 @@
+#!/usr/bin/python3
+"""Figures of telecosim results (run with Debian's /usr/bin/python3, which sees
+python3-matplotlib).
+
+  plot.py response RUN.csv [RUN.csv ...] --axes luff,slew --out fig.png
+      reference vs measured per axis (one line per run) and the commands
+  plot.py bode BODE.csv --out bode.png
+      closed-loop gain and phase per algorithm (from `telecosim freqresp`)
+
+Run files are named <scenario>_<algorithm>.csv by `telecosim compare`; the
+algorithm is taken from the name.
+"""
+import argparse
+import csv
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def read(path):
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    if not rows:
+        sys.exit(f"{path}: empty")
+    names = [h.split(" [")[0] for h in rows[0]]
+    columns = {n: [] for n in names}
+    for r in rows[1:]:
+        for n, v in zip(names, r):
+            columns[n].append(float(v))
+    return columns
+
+
+def label(path):
+    stem = os.path.splitext(os.path.basename(path))[0]
+    for algorithm in ("fopid_p", "pid"):
+        if stem.endswith("_" + algorithm):
+            return {"pid": "PID", "fopid_p": "FOPID-P"}[algorithm]
+    return stem
+
+
+def response(args):
+    runs = [(label(p), read(p)) for p in args.runs]
+    axes = args.axes.split(",")
+    fig, grid = plt.subplots(len(axes) + 1, 1, figsize=(9, 2.6 * (len(axes) + 1)), sharex=True)
+    for row, axis in enumerate(axes):
+        ax = grid[row]
+        first = runs[0][1]
+        if f"ref.ref.{axis}" not in first:
+            sys.exit(f"{args.runs[0]}: no column ref.ref.{axis}")
+        ax.plot(first["time"], first[f"ref.ref.{axis}"], "k--", lw=1.2, label="reference")
+        for name, c in runs:
+            ax.plot(c["time"], c[f"plant.q.{axis}"], lw=1.2, label=name)
+        unit = "m" if axis in ("extension", "winch") else "rad"
+        ax.set_ylabel(f"{axis} [{unit}]")
+        ax.grid(alpha=0.3)
+        ax.legend(loc="best", fontsize=8)
+    ax = grid[-1]
+    for name, c in runs:
+        for axis in axes:
+            if f"ctrl.cmd.{axis}" in c:
+                ax.plot(c["time"], c[f"ctrl.cmd.{axis}"], lw=1.0, label=f"{name} cmd.{axis}")
+    ax.set_ylabel("command [-1, 1]")
+    ax.set_xlabel("time [s]")
+    ax.grid(alpha=0.3)
+    ax.legend(loc="best", fontsize=7, ncol=2)
+    fig.suptitle(args.title or "Reference vs measured and control effort")
+    fig.tight_layout()
+    fig.savefig(args.out, dpi=110)
+    print(f"wrote {args.out}")
+
+
+def bode(args):
+    with open(args.runs[0], newline="") as f:
+        rows = list(csv.DictReader(f))
+    fig, (gain, phase) = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
+    for algorithm in dict.fromkeys(r["algorithm"] for r in rows):
+        pts = sorted((float(r["frequency_hz"]), float(r["gain_db"]), float(r["phase_deg"]))
+                     for r in rows if r["algorithm"] == algorithm)
+        name = {"pid": "PID", "fopid_p": "FOPID-P"}.get(algorithm, algorithm)
+        gain.semilogx([p[0] for p in pts], [p[1] for p in pts], "o-", label=name)
+        phase.semilogx([p[0] for p in pts], [p[2] for p in pts], "o-", label=name)
+    gain.set_ylabel("gain [dB]")
+    phase.set_ylabel("phase [deg]")
+    phase.set_xlabel("frequency [Hz]")
+    for ax in (gain, phase):
+        ax.grid(alpha=0.3, which="both")
+        ax.legend()
+    fig.suptitle(args.title or "Closed-loop frequency response")
+    fig.tight_layout()
+    fig.savefig(args.out, dpi=110)
+    print(f"wrote {args.out}")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("kind", choices=["response", "bode"])
+    parser.add_argument("runs", nargs="+")
+    parser.add_argument("--axes", default="luff")
+    parser.add_argument("--out", required=True)
+    parser.add_argument("--title", default="")
+    args = parser.parse_args()
+    for p in args.runs:
+        if not os.path.exists(p):
+            sys.exit(f"{p}: no such file")
+    (response if args.kind == "response" else bode)(args)
+
+
+if __name__ == "__main__":
+    main()
