@@ -2,7 +2,7 @@
 # its pose and at 2 s an impulse of -1.5e6 N.m for 0.3 s hits the luff joint.
 #   build/default/master/telecosim compare examples/disturbance.yaml
 simulation:
-  stop_time_s: 12
+  stop_time_s: 30
   step_size_s: 0.01
   order: [ref, plant, ctrl]
 comparison:

@@ -84,3 +84,9 @@ telecosim_add_test(twin_fmu_test
   SOURCES plant/twin_fmu_test.cpp
   LINK_LIBRARIES telecosim::fmu_import
   FMUS telehandler_twin)
+
+telecosim_add_test(experiments_test
+  SOURCES experiments/experiments_test.cpp
+  LINK_LIBRARIES telecosim::master
+  FMUS telehandler_twin joint_controller reference)
+target_compile_definitions(experiments_test PRIVATE TELECOSIM_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

@@ -1,0 +1,112 @@
+// The examples of the paper's experiments run on the twin, and their results
+// have the properties the experiments are about (not numbers copied from a
+// run). TELECOSIM_SHORT_TESTS=1 (the asan preset) shortens the long ones.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+
+#include "telecosim/master/csv_table.hpp"
+#include "telecosim/master/execution.hpp"
+
+namespace telecosim::master {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool short_tests() {
+  const char* v = std::getenv("TELECOSIM_SHORT_TESTS");
+  return v != nullptr && std::string(v) == "1";
+}
+
+CsvTable run_example(const std::string& name, const std::string& algorithm, double stop_s) {
+  Config config = load_config(fs::path(TELECOSIM_EXAMPLES_DIR) / name);
+  apply_override(config, "ctrl.algorithm=" + algorithm);
+  config.stop_time = from_seconds(stop_s);
+  config.record.file = fs::temp_directory_path() / ("telecosim-exp-" + std::to_string(::getpid()) +
+                                                    "-" + algorithm + "-" + name + ".csv");
+  config.record.variables = {"ref.ref.*", "plant.q.*"};
+  config.record.decimation = 1;
+  config.metrics.clear();
+  System system(config);
+  const RunReport report = run(system);
+  EXPECT_TRUE(report.ok) << report.error;
+  CsvTable table = read_csv(config.record.file);
+  fs::remove(config.record.file);
+  return table;
+}
+
+/// max |ref - q| of `axis` over times in [from, to].
+double worst_error(const CsvTable& t, const std::string& axis, double from, double to) {
+  const auto& time = t.column("time");
+  const auto& r = t.column("ref.ref." + axis);
+  const auto& q = t.column("plant.q." + axis);
+  double worst = 0;
+  for (std::size_t k = 0; k < time.size(); ++k) {
+    if (time[k] >= from && time[k] <= to) worst = std::max(worst, std::abs(r[k] - q[k]));
+  }
+  return worst;
+}
+
+class Experiments : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Experiments, StepResponsesAreStableAndSettleNearTheSetPoint) {
+  // Steps at 1 s: slew 0.2 rad, luff 0.1 rad, extension 1 m, fork 0.1 rad.
+  const double stop = short_tests() ? 20.0 : 40.0;
+  const CsvTable t = run_example("step_response.yaml", GetParam(), stop);
+  for (const auto& [axis, step] : std::vector<std::pair<std::string, double>>{
+           {"slew", 0.2}, {"luff", 0.1}, {"extension", 1.0}, {"fork", 0.1}}) {
+    // Bounded: never more than twice the step away (no divergence).
+    EXPECT_LT(worst_error(t, axis, 0, stop), 2 * step) << axis;
+    if (!short_tests()) {
+      // In the last 5 s within 30 % of the step: a limit cycle (backlash)
+      // or a slow integral tail is allowed, divergence is not.
+      EXPECT_LT(worst_error(t, axis, stop - 5, stop), 0.3 * step) << axis;
+    }
+  }
+}
+
+TEST_P(Experiments, TheDisturbanceIsRejected) {
+  // Impulse on the luff at 2 s for 0.3 s; holding 0.3 rad.
+  const CsvTable t = run_example("disturbance.yaml", GetParam(), 30.0);
+  const double peak = worst_error(t, "luff", 2.0, 4.0);
+  EXPECT_GT(peak, 1e-3);  // it does hit
+  // Within 23 s the error is back under 30 % of its peak and still falling.
+  // (The Table 1 PID is lightly damped on the slow luff, docs/experiments.md.)
+  EXPECT_LT(worst_error(t, "luff", 25.0, 30.0), 0.3 * peak);
+  EXPECT_LT(worst_error(t, "luff", 25.0, 30.0), worst_error(t, "luff", 8.0, 12.0));
+}
+
+TEST_P(Experiments, PickAndPlaceReachesEveryWaypoint) {
+  // The waypoints of trajectories/pick_and_place.yaml that end a hold: at
+  // each, every axis is close to the point during the hold that follows.
+  struct Hold {
+    double from, to;
+  };
+  std::vector<Hold> holds{{40, 90}, {200, 290}, {370, 430}, {500, 530}, {580, 600}};
+  const double stop = short_tests() ? 300.0 : 600.0;
+  const CsvTable t = run_example("pick_and_place.yaml", GetParam(), stop);
+  const std::vector<std::pair<std::string, double>> axes{{"slew", 0.05},     {"luff", 0.05},
+                                                         {"extension", 0.1}, {"fork", 0.05},
+                                                         {"basket", 0.05},   {"winch", 0.1}};
+  for (const Hold& h : holds) {
+    if (h.to > stop) continue;
+    for (const auto& [axis, tolerance] : axes) {
+      // Within the tolerance somewhere in the hold window (the trajectory's
+      // segment ends at h.from; the axis has until h.to to get there).
+      const auto& time = t.column("time");
+      const auto& r = t.column("ref.ref." + axis);
+      const auto& q = t.column("plant.q." + axis);
+      double best = 1e9;
+      for (std::size_t k = 0; k < time.size(); ++k) {
+        if (time[k] >= h.from && time[k] <= h.to) best = std::min(best, std::abs(r[k] - q[k]));
+      }
+      EXPECT_LT(best, tolerance) << axis << " in [" << h.from << ", " << h.to << "]";
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(BothControllers, Experiments, ::testing::Values("pid", "fopid_p"));
+
+}  // namespace
+}  // namespace telecosim::master
