@@ -38,6 +38,7 @@ enable_testing()
 add_subdirectory(fmu_api)
 add_subdirectory(controller)
 add_subdirectory(plant)
+add_subdirectory(hardware)
 add_subdirectory(master)
 add_subdirectory(examples)
 

@@ -90,3 +90,7 @@ telecosim_add_test(experiments_test
   LINK_LIBRARIES telecosim::master
   FMUS telehandler_twin joint_controller reference)
 target_compile_definitions(experiments_test PRIVATE TELECOSIM_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+
+telecosim_add_test(hardware_test
+  SOURCES hardware/protocol_test.cpp hardware/can_channel_test.cpp
+  LINK_LIBRARIES telecosim::hardware)
