@@ -23,3 +23,7 @@ telecosim_warnings(twin_bench)
 target_compile_definitions(twin_bench PRIVATE
   TELECOSIM_TELEHANDLER_URDF="${PROJECT_SOURCE_DIR}/plant/resources/telehandler.urdf"
   TELECOSIM_TELEHANDLER_PARAMETERS="${PROJECT_SOURCE_DIR}/plant/resources/telehandler.yaml")
+
+add_executable(can_codec_bench can_codec_bench.cpp)
+target_link_libraries(can_codec_bench PRIVATE telecosim::hardware benchmark::benchmark)
+telecosim_warnings(can_codec_bench)
