@@ -4,7 +4,8 @@ add_library(telecosim_hardware STATIC
   src/crc8.cpp
   src/j1939_id.cpp
   src/telehandler_protocol.cpp
-  src/can_channel.cpp)
+  src/can_channel.cpp
+  src/canopen_encoder.cpp)
 add_library(telecosim::hardware ALIAS telecosim_hardware)
 target_include_directories(telecosim_hardware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 telecosim_warnings(telecosim_hardware)

@@ -85,7 +85,8 @@ CanChannel::~CanChannel() {
 
 bool CanChannel::write(const CanMessage& message) {
   can_frame frame{};
-  frame.can_id = (message.id & CAN_EFF_MASK) | CAN_EFF_FLAG;
+  frame.can_id =
+      message.extended ? (message.id & CAN_EFF_MASK) | CAN_EFF_FLAG : message.id & CAN_SFF_MASK;
   frame.can_dlc = message.length;
   std::memcpy(frame.data, message.data.data(), 8);
   const ssize_t n = send(fd_, &frame, sizeof frame, MSG_NOSIGNAL);
@@ -108,7 +109,8 @@ std::optional<ReceivedFrame> CanChannel::read() {
   ReceivedFrame r;
   r.received_at = std::chrono::steady_clock::now();
   r.error_frame = (frame.can_id & CAN_ERR_FLAG) != 0;
-  r.message.id = frame.can_id & CAN_EFF_MASK;
+  r.message.extended = (frame.can_id & CAN_EFF_FLAG) != 0;
+  r.message.id = frame.can_id & (r.message.extended ? CAN_EFF_MASK : CAN_SFF_MASK);
   r.message.length = frame.can_dlc;
   std::memcpy(r.message.data.data(), frame.data, 8);
   return r;

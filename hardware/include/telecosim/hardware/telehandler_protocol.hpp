@@ -42,9 +42,10 @@ inline constexpr std::int32_t kPositionNotAvailable = -0x800000;
 /// A classic CAN frame as the codec sees it (the transport converts to and
 /// from struct can_frame).
 struct CanMessage {
-  std::uint32_t id = 0;  ///< 29-bit
+  std::uint32_t id = 0;  ///< 29-bit (J1939) or 11-bit (CANopen)
   std::uint8_t length = 8;
   std::array<std::uint8_t, 8> data{};
+  bool extended = true;  ///< 29-bit identifier
 };
 
 enum class MachineState : std::uint8_t { kOff = 0, kReady = 1, kEnabled = 2, kFault = 3 };
