@@ -37,8 +37,8 @@ enable_testing()
 
 add_subdirectory(fmu_api)
 add_subdirectory(controller)
-add_subdirectory(plant)
 add_subdirectory(hardware)
+add_subdirectory(plant)
 add_subdirectory(master)
 add_subdirectory(examples)
 

@@ -1,3 +1,7 @@
+# The drive vector's quantisation, shared with the twin (header only).
+add_library(telecosim_hardware_drive INTERFACE)
+target_include_directories(telecosim_hardware_drive INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+
 # The CAN hardware component: transport seam, J1939 codec (more to come:
 # CANopen encoders, telehandler_can.fmu, virtual bus and ECU).
 add_library(telecosim_hardware STATIC
@@ -5,7 +9,9 @@ add_library(telecosim_hardware STATIC
   src/j1939_id.cpp
   src/telehandler_protocol.cpp
   src/can_channel.cpp
-  src/canopen_encoder.cpp)
+  src/canopen_encoder.cpp
+  src/gateway_client.cpp)
 add_library(telecosim::hardware ALIAS telecosim_hardware)
 target_include_directories(telecosim_hardware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(telecosim_hardware PUBLIC telecosim_hardware_drive)
 telecosim_warnings(telecosim_hardware)

@@ -24,7 +24,7 @@ add_library(telecosim::plant ALIAS telecosim_plant)
 target_include_directories(telecosim_plant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(telecosim_plant SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 find_package(yaml-cpp CONFIG REQUIRED)
-target_link_libraries(telecosim_plant PUBLIC Eigen3::Eigen PRIVATE ${urdfdom_LIBRARIES} yaml-cpp)
+target_link_libraries(telecosim_plant PUBLIC Eigen3::Eigen telecosim_hardware_drive PRIVATE ${urdfdom_LIBRARIES} yaml-cpp)
 telecosim_uses_simbody(telecosim_plant)
 telecosim_warnings(telecosim_plant)
 

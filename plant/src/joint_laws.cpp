@@ -25,11 +25,6 @@ double transmission_effort(double stiffness, double gap, double qm, double q) {
   return stiffness * (twist - std::copysign(gap, twist));
 }
 
-std::int8_t quantise_drive(double command) {
-  if (!std::isfinite(command)) return 0;
-  return static_cast<std::int8_t>(std::clamp(std::lround(127.0 * command), -127L, 127L));
-}
-
 double EncoderModel::read(double position) const {
   constexpr double kPi = 3.14159265358979323846;
   double q = position;

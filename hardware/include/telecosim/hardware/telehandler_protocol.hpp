@@ -25,6 +25,7 @@
 #include <optional>
 #include <span>
 
+#include "telecosim/hardware/drive_vector.hpp"
 #include "telecosim/hardware/j1939_id.hpp"
 
 namespace telecosim::hardware {

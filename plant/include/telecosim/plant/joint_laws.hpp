@@ -6,7 +6,12 @@
 
 #include <cstdint>
 
+#include "telecosim/hardware/drive_vector.hpp"
+
 namespace telecosim::plant {
+
+using hardware::drive_fraction;
+using hardware::quantise_drive;
 
 /// Stribeck friction with a stiction region, eq. 3.
 struct FrictionParameters {
@@ -39,11 +44,6 @@ struct ImpactVelocities {
 /// outside, 0 inside, eq. 2 with a dead zone.
 [[nodiscard]] double transmission_effort(double stiffness, double gap_half_width,
                                          double motor_position, double link_position);
-
-/// The int8 drive vector of the machine's gateway: a command in [-1, 1] is
-/// sent as round(127 c) clamped to [-127, 127]; -128 is reserved as invalid.
-[[nodiscard]] std::int8_t quantise_drive(double command);
-[[nodiscard]] inline double drive_fraction(std::int8_t drive) { return drive / 127.0; }
 
 /// Encoder reading: `resolution` quantisation (0 = ideal), then either a
 /// single-turn wrap to [-pi, pi) or a clamp to a multi-turn range [0, range]
