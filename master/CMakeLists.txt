@@ -21,5 +21,5 @@ target_link_libraries(telecosim_master PUBLIC telecosim::fmu_import PRIVATE yaml
 telecosim_warnings(telecosim_master)
 
 add_executable(telecosim cli/main.cpp)
-target_link_libraries(telecosim PRIVATE telecosim::master CLI11::CLI11)
+target_link_libraries(telecosim PRIVATE telecosim::master telecosim::hardware CLI11::CLI11)
 telecosim_warnings(telecosim)

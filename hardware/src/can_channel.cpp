@@ -71,6 +71,8 @@ std::pair<CanChannel, CanChannel> CanChannel::pair() {
 
 CanChannel::CanChannel(int fd) : fd_(fd) {}
 
+void CanChannel::make_non_blocking() { set_non_blocking(fd_); }
+
 CanChannel& CanChannel::operator=(CanChannel&& other) noexcept {
   if (this != &other) {
     if (fd_ >= 0) close(fd_);

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "telecosim/fmu_import/instance.hpp"
+#include "telecosim/hardware/virtual_bus.hpp"
 #include "telecosim/master/comparison.hpp"
 #include "telecosim/master/config.hpp"
 #include "telecosim/master/csv_table.hpp"
@@ -257,6 +258,16 @@ int main(int argc, char** argv) {
   fr_cmd->add_option("--periods", fr_periods, "periods analysed (default 4)");
   fr_cmd->add_option("--out", fr_out, "CSV: algorithm,frequency_hz,gain_db,phase_deg");
 
+  std::string vbus_path;
+  telecosim::hardware::FaultInjection vbus_faults;
+  auto* vbus_cmd = app.add_subcommand(
+      "vbus", "serve a userspace CAN bus on a UNIX socket (relays every frame, like vcan)");
+  vbus_cmd->add_option("path", vbus_path, "socket path; clients use bus unix:PATH")->required();
+  vbus_cmd->add_option("--drop", vbus_faults.drop_probability, "probability a frame is lost");
+  vbus_cmd->add_option("--corrupt", vbus_faults.corrupt_probability,
+                       "probability one bit of a frame is flipped");
+  vbus_cmd->add_option("--seed", vbus_faults.seed, "seed of the fault injection");
+
   CLI11_PARSE(app, argc, argv);
   auto split = [](const std::string& text) {
     std::vector<std::string> parts;
@@ -273,6 +284,16 @@ int main(int argc, char** argv) {
       return run_config(config_path, sets, stop_time, output, real_time, false);
     }
     if (*validate_cmd) return run_config(validate_path, {}, {}, "", {}, true);
+    if (*vbus_cmd) {
+      telecosim::hardware::VirtualBus bus(vbus_path, vbus_faults);
+      std::signal(SIGINT, on_signal);
+      std::signal(SIGTERM, on_signal);
+      std::fprintf(stderr, "virtual CAN bus on %s (Ctrl-C to stop)\n", vbus_path.c_str());
+      bus.run(g_stop);
+      std::fprintf(stderr, "relayed %ld frames, dropped %ld, corrupted %ld\n", bus.relayed(),
+                   bus.dropped(), bus.corrupted());
+      return 0;
+    }
     if (*compare_cmd) {
       std::vector<fs::path> files(compare_configs.begin(), compare_configs.end());
       const auto algorithms = split(algorithms_text);

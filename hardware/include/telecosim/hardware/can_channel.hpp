@@ -7,6 +7,7 @@
 /// the userspace virtual bus (one frame per datagram in every case).
 
 #include <chrono>
+#include <filesystem>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -38,6 +39,9 @@ class CanChannel {
   [[nodiscard]] static CanChannel open_socketcan(const std::string& interface);
   /// Two connected ends of an AF_UNIX SOCK_SEQPACKET pair.
   [[nodiscard]] static std::pair<CanChannel, CanChannel> pair();
+  /// A client of the virtual bus served at `path` (VirtualBus).
+  /// @throws CanError naming the path and how to start the bus.
+  [[nodiscard]] static CanChannel connect_unix(const std::filesystem::path& path);
 
   explicit CanChannel(int fd);
   CanChannel(CanChannel&& other) noexcept : fd_(std::exchange(other.fd_, -1)) {}
@@ -57,6 +61,7 @@ class CanChannel {
   [[nodiscard]] int fd() const { return fd_; }
 
  private:
+  void make_non_blocking();
   int fd_ = -1;
 };
 

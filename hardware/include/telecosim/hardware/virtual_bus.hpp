@@ -1,0 +1,53 @@
+#pragma once
+/// @file
+/// A userspace CAN bus: a UNIX SOCK_SEQPACKET hub that relays every frame
+/// (one struct can_frame per datagram) from a client to every other client,
+/// the way vcan does between sockets, with optional fault injection. Lets
+/// several processes (the hardware component, the virtual ECU, tools) share
+/// a bus on a kernel without CAN. Clients are CanChannel::connect_unix().
+
+#include <atomic>
+#include <cstdint>
+#include <filesystem>
+#include <random>
+#include <vector>
+
+namespace telecosim::hardware {
+
+struct FaultInjection {
+  double drop_probability = 0;     ///< a relayed frame is lost
+  double corrupt_probability = 0;  ///< one data byte of a relayed frame is flipped
+  std::uint32_t seed = 1;
+};
+
+class VirtualBus {
+ public:
+  /// Listen on `path` (an existing socket file is replaced).
+  /// @throws CanError naming the path.
+  explicit VirtualBus(std::filesystem::path path, FaultInjection faults = {});
+  VirtualBus(const VirtualBus&) = delete;
+  VirtualBus& operator=(const VirtualBus&) = delete;
+  ~VirtualBus();
+
+  /// Serve until `stop` is set (checked every `poll_ms`).
+  void run(const std::atomic<bool>& stop, int poll_ms = 50);
+  /// Accept and relay what is pending, waiting at most `timeout_ms`.
+  void serve_once(int timeout_ms);
+
+  [[nodiscard]] std::size_t clients() const { return clients_.size(); }
+  [[nodiscard]] long relayed() const { return relayed_; }
+  [[nodiscard]] long dropped() const { return dropped_; }
+  [[nodiscard]] long corrupted() const { return corrupted_; }
+
+ private:
+  std::filesystem::path path_;
+  FaultInjection faults_;
+  std::mt19937 rng_;
+  int listener_ = -1;
+  std::vector<int> clients_;
+  long relayed_ = 0;
+  long dropped_ = 0;
+  long corrupted_ = 0;
+};
+
+}  // namespace telecosim::hardware
