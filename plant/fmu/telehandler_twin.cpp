@@ -172,10 +172,11 @@ class TelehandlerTwin final : public Slave {
     for (std::size_t j = 0; j < kJoints.size(); ++j) {
       real(at(kJoint, j)) = joint_index_[j] ? twin_->state().q[*joint_index_[j]] : 0.0;
     }
+    if (twin_->fault() && !boolean(kFault)) {
+      log(fmi2Warning, "logStatusWarning", "twin fault: non-finite state or input; outputs frozen");
+    }
     set_boolean(kFault, twin_->fault());
     set_boolean(kReady, !twin_->fault());
-    if (twin_->fault())
-      log(fmi2Warning, "logStatusWarning", "twin fault: non-finite state or input");
   }
 
   std::unique_ptr<pl::Twin> twin_;
