@@ -239,6 +239,13 @@ int main(int argc, char** argv) {
   compare_cmd->add_option("--algorithms", algorithms_text, "comma-separated (default pid,fopid_p)");
   compare_cmd->add_option("--set", compare_sets, "override a parameter in every run");
   compare_cmd->add_option("--output-dir", output_dir, "where the result CSVs go (default results)");
+  std::vector<std::string> compare_variations;
+  int compare_trials = 1;
+  unsigned compare_seed = 1;
+  compare_cmd->add_option("--vary", compare_variations,
+                          "randomise: comp.var[,comp.var...]=LOW:HIGH, one value per trial");
+  compare_cmd->add_option("--trials", compare_trials, "runs per algorithm (metrics averaged)");
+  compare_cmd->add_option("--seed", compare_seed, "trial k uses seed + k (default 1)");
 
   std::string fr_config, fr_parameter, fr_input, fr_output, fr_frequencies,
       fr_out = "results/bode.csv";
@@ -298,7 +305,10 @@ int main(int argc, char** argv) {
       std::vector<fs::path> files(compare_configs.begin(), compare_configs.end());
       const auto algorithms = split(algorithms_text);
       fs::create_directories(output_dir);
-      const auto rows = compare(files, algorithms, compare_sets, output_dir);
+      ComparisonOptions options{compare_sets, {}, compare_trials, compare_seed};
+      for (const std::string& v : compare_variations)
+        options.variations.push_back(Variation::parse(v));
+      const auto rows = compare(files, algorithms, options, output_dir);
       std::printf("%s", format_table(rows, algorithms).c_str());
       return 0;
     }

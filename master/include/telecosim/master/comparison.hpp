@@ -28,13 +28,33 @@ struct ComparisonRow {
   std::map<std::string, double> paper;
 };
 
-/// Run every config once per algorithm (setting `<controller>.algorithm`),
-/// writing `<output_dir>/<config stem>_<algorithm>.csv`.
+/// Randomised initial conditions: every named variable (e.g. the plant's
+/// initial position and the reference's offset of one axis) gets the same
+/// value, drawn uniformly from [low, high] for each trial.
+/// Parsed from "comp.var,comp.var=LOW:HIGH".
+struct Variation {
+  std::vector<std::string> variables;
+  double low = 0;
+  double high = 0;
+  /// @throws std::invalid_argument for a malformed specification.
+  [[nodiscard]] static Variation parse(const std::string& text);
+};
+
+struct ComparisonOptions {
+  std::vector<std::string> overrides;
+  std::vector<Variation> variations;
+  int trials = 1;
+  unsigned seed = 1;  ///< trial k uses seed + k, the same for every algorithm
+};
+
+/// Run every config once per algorithm and trial (setting
+/// `<controller>.algorithm`), writing `<output_dir>/<stem>_<algorithm>.csv`
+/// (`_<trial>` appended when trials > 1); metrics are averaged over trials.
 /// @throws std::runtime_error naming the scenario if a run fails or a config
 ///         has no `metrics`.
 [[nodiscard]] std::vector<ComparisonRow> compare(const std::vector<std::filesystem::path>& configs,
                                                  const std::vector<std::string>& algorithms,
-                                                 const std::vector<std::string>& overrides,
+                                                 const ComparisonOptions& options,
                                                  const std::filesystem::path& output_dir);
 
 /// The table: per scenario, each algorithm's IAE normalised by the largest
