@@ -61,7 +61,7 @@ telecosim_add_test(controller_allocation_test
 
 telecosim_add_test(master_test
   SOURCES master/config_test.cpp master/execution_test.cpp master/metrics_test.cpp
-    master/frequency_response_test.cpp
+    master/frequency_response_test.cpp master/comparison_test.cpp
   LINK_LIBRARIES telecosim::master
   FMUS first_order_lag joint_controller reference c_oscillator probe)
 

@@ -1,0 +1,38 @@
+#include "telecosim/master/comparison.hpp"
+
+#include <gtest/gtest.h>
+
+namespace telecosim::master {
+namespace {
+
+TEST(Variation, ParsesVariablesAndRange) {
+  const Variation v = Variation::parse("plant.initial.luff,ref.signal.luff.offset=0.15:0.9");
+  ASSERT_EQ(v.variables.size(), 2u);
+  EXPECT_EQ(v.variables[0], "plant.initial.luff");
+  EXPECT_EQ(v.variables[1], "ref.signal.luff.offset");
+  EXPECT_EQ(v.low, 0.15);
+  EXPECT_EQ(v.high, 0.9);
+  EXPECT_THROW((void)Variation::parse("plant.initial.luff"), std::invalid_argument);
+  EXPECT_THROW((void)Variation::parse("a.b=1"), std::invalid_argument);
+  EXPECT_THROW((void)Variation::parse("a.b=x:2"), std::invalid_argument);
+  EXPECT_THROW((void)Variation::parse("a.b=2:1"), std::invalid_argument);
+  EXPECT_THROW((void)Variation::parse("=0:1"), std::invalid_argument);
+}
+
+TEST(ComparisonTable, NormalisesByTheLargestIaeAndComputesTheImprovement) {
+  std::vector<ComparisonRow> rows(2);
+  rows[0].title = "a";
+  rows[0].runs = {{"pid", {}, {}, 2.0, std::nullopt, std::nullopt},
+                  {"fopid_p", {}, {}, 1.0, std::nullopt, std::nullopt}};
+  rows[0].paper = {{"pid", 0.795}, {"fopid_p", 0.573}};
+  rows[1].title = "b";
+  rows[1].runs = {{"pid", {}, {}, 4.0, 10.0, 5.0}, {"fopid_p", {}, {}, 3.0, 8.0, 4.0}};
+  const std::string t = format_table(rows, {"pid", "fopid_p"});
+  EXPECT_NE(t.find("0.500      0.250      50.0       0.795       0.573       27.9"),
+            std::string::npos)
+      << t;
+  EXPECT_NE(t.find("1.000      0.750      25.0"), std::string::npos) << t;
+}
+
+}  // namespace
+}  // namespace telecosim::master
