@@ -393,8 +393,9 @@ std::vector<Variable> variables() {
                                "none | back_calculation | conditional_integration"));
   v.push_back(string_parameter("fractional_method", kFractionalMethod, "grunwald_letnikov",
                                "grunwald_letnikov | lubich2 | oustaloup"));
-  v.push_back(string_parameter("gains_file", kGainsFile, "",
-                               "YAML gains file overriding these parameters (absolute path)"));
+  v.push_back(string_parameter(
+      "gains_file", kGainsFile, "",
+      "YAML gains file overriding these parameters (relative: to the working directory)"));
   v.push_back(string_parameter("trajectory_file", kTrajectoryFile, "",
                                "waypoints (YAML/CSV) to follow point by point instead of ref.*"));
   return v;

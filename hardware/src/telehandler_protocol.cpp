@@ -124,9 +124,15 @@ CanMessage encode_status(const Status& s, const Addresses& a) {
   return m;
 }
 
-std::optional<Status> decode_status(const CanMessage& m, const Addresses& a, FrameError* error) {
+namespace {
+
+/// The identifier of a valid gateway broadcast whose PGN passes `is_expected`,
+/// or nullopt with the reason.
+template <typename Predicate>
+std::optional<J1939Id> gateway_frame(const CanMessage& m, const Addresses& a, Predicate is_expected,
+                                     FrameError* error) {
   const auto id = J1939Id::unpack(m.id);
-  if (!id || id->pgn != kPgnStatus) {
+  if (!id || !is_expected(id->pgn)) {
     if (error) *error = FrameError::kUnknownMessage;
     return std::nullopt;
   }
@@ -135,6 +141,16 @@ std::optional<Status> decode_status(const CanMessage& m, const Addresses& a, Fra
     return std::nullopt;
   }
   if (!check(m, error)) return std::nullopt;
+  return id;
+}
+
+}  // namespace
+
+std::optional<Status> decode_status(const CanMessage& m, const Addresses& a, FrameError* error) {
+  if (!gateway_frame(
+          m, a, [](std::uint32_t pgn) { return pgn == kPgnStatus; }, error)) {
+    return std::nullopt;
+  }
   if (m.data[0] > static_cast<std::uint8_t>(MachineState::kFault) || m.data[2] > 0x0F) {
     if (error) *error = FrameError::kInvalidValue;
     return std::nullopt;
@@ -156,17 +172,14 @@ CanMessage encode_positions(std::uint32_t pgn, std::optional<double> first,
 
 std::optional<PositionPair> decode_positions(const CanMessage& m, const Addresses& a,
                                              FrameError* error) {
-  const auto id = J1939Id::unpack(m.id);
-  if (!id || (id->pgn != kPgnPositionsSlewLuff && id->pgn != kPgnPositionsExtensionFork &&
-              id->pgn != kPgnPositionsCrane)) {
-    if (error) *error = FrameError::kUnknownMessage;
-    return std::nullopt;
-  }
-  if (id->source != a.gateway) {
-    if (error) *error = FrameError::kWrongAddress;
-    return std::nullopt;
-  }
-  if (!check(m, error)) return std::nullopt;
+  const auto id = gateway_frame(
+      m, a,
+      [](std::uint32_t pgn) {
+        return pgn == kPgnPositionsSlewLuff || pgn == kPgnPositionsExtensionFork ||
+               pgn == kPgnPositionsCrane;
+      },
+      error);
+  if (!id) return std::nullopt;
   PositionPair p;
   p.pgn = id->pgn;
   const std::int32_t first = get_int24(&m.data[0]);
