@@ -16,3 +16,9 @@ add_library(telecosim::hardware ALIAS telecosim_hardware)
 target_include_directories(telecosim_hardware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(telecosim_hardware PUBLIC telecosim_hardware_drive)
 telecosim_warnings(telecosim_hardware)
+
+# The virtual telehandler ECU: the twin behind the protocol.
+add_library(telecosim_virtual_ecu STATIC src/virtual_ecu.cpp)
+add_library(telecosim::virtual_ecu ALIAS telecosim_virtual_ecu)
+target_link_libraries(telecosim_virtual_ecu PUBLIC telecosim::hardware telecosim::plant)
+telecosim_warnings(telecosim_virtual_ecu)

@@ -96,3 +96,10 @@ telecosim_add_test(hardware_test
     hardware/canopen_encoder_test.cpp hardware/gateway_client_test.cpp
     hardware/virtual_bus_test.cpp
   LINK_LIBRARIES telecosim::hardware)
+
+telecosim_add_test(virtual_ecu_test
+  SOURCES hardware/virtual_ecu_test.cpp
+  LINK_LIBRARIES telecosim::virtual_ecu)
+target_compile_definitions(virtual_ecu_test PRIVATE
+  TELECOSIM_TELEHANDLER_URDF="${PROJECT_SOURCE_DIR}/plant/resources/telehandler.urdf"
+  TELECOSIM_TELEHANDLER_PARAMETERS="${PROJECT_SOURCE_DIR}/plant/resources/telehandler.yaml")

@@ -88,12 +88,15 @@ std::vector<CanMessage> GatewayClient::process(std::uint32_t elapsed_us) {
           ? std::max(
                 1, static_cast<int>(std::floor(127.0 * config_.max_command_rate_per_s * period_s)))
           : 255;
+  // The first cycle after enabling carries zero drive, so that the gateway
+  // sees the machine enabled at rest before any motion (its own rule).
+  const bool handshake = enabled_ && !sent_.enable;
   for (std::size_t a = 0; a < kAxisCount; ++a) {
-    const int target = enabled_ ? quantise_drive(requested_[a]) : 0;
+    const int target = enabled_ && !handshake ? quantise_drive(requested_[a]) : 0;
     const int current = sent_.drive[a];
     sent_.drive[a] =
         static_cast<std::int8_t>(std::clamp(target, current - max_step, current + max_step));
-    if (!enabled_) sent_.drive[a] = 0;  // neutral at once when disabled or faulted
+    if (!enabled_ || handshake) sent_.drive[a] = 0;  // neutral at once when disabled or faulted
   }
   sent_.counter = static_cast<std::uint8_t>((sent_.counter + 1) & 0x0F);
   sent_.enable = enabled_;

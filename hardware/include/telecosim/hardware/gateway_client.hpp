@@ -8,7 +8,8 @@
 /// Safety (DESIGN.md section 7): commands are clamped to [-1, 1], quantised
 /// to the int8 drive vector and slew-limited; the machine is enabled only
 /// while every command is zero at the moment of the request (enabling can
-/// never start a motion); a latched fault (stale feedback, repeated bad
+/// never start a motion), and the first cycle after enabling carries zero
+/// drive (the gateway's own enable rule); a latched fault (stale feedback, repeated bad
 /// frames, a gateway fault) sends neutral with the stop bit until an
 /// explicit reset_fault(); disabling sends neutral.
 
