@@ -11,6 +11,7 @@ add_library(telecosim_hardware STATIC
   src/can_channel.cpp
   src/canopen_encoder.cpp
   src/gateway_client.cpp
+  src/telehandler_host.cpp
   src/virtual_bus.cpp)
 add_library(telecosim::hardware ALIAS telecosim_hardware)
 target_include_directories(telecosim_hardware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -22,3 +23,6 @@ add_library(telecosim_virtual_ecu STATIC src/virtual_ecu.cpp)
 add_library(telecosim::virtual_ecu ALIAS telecosim_virtual_ecu)
 target_link_libraries(telecosim_virtual_ecu PUBLIC telecosim::hardware telecosim::plant)
 telecosim_warnings(telecosim_virtual_ecu)
+
+telecosim_add_fmu(NAME telehandler_can SOURCES fmu/telehandler_can.cpp
+                  LINK_LIBRARIES telecosim::hardware telecosim::axis_contract)

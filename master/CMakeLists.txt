@@ -21,5 +21,7 @@ target_link_libraries(telecosim_master PUBLIC telecosim::fmu_import PRIVATE yaml
 telecosim_warnings(telecosim_master)
 
 add_executable(telecosim cli/main.cpp)
-target_link_libraries(telecosim PRIVATE telecosim::master telecosim::hardware CLI11::CLI11)
+target_link_libraries(telecosim PRIVATE telecosim::master telecosim::virtual_ecu CLI11::CLI11)
+target_compile_definitions(telecosim
+                           PRIVATE TELECOSIM_PLANT_RESOURCES="${PROJECT_SOURCE_DIR}/plant/resources")
 telecosim_warnings(telecosim)

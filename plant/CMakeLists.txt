@@ -28,5 +28,13 @@ target_link_libraries(telecosim_plant PUBLIC Eigen3::Eigen telecosim_hardware_dr
 telecosim_uses_simbody(telecosim_plant)
 telecosim_warnings(telecosim_plant)
 
+# The axis contract (DESIGN.md section 4) shared with telehandler_can.fmu.
+add_library(telecosim_axis_contract STATIC fmu/axis_contract.cpp)
+add_library(telecosim::axis_contract ALIAS telecosim_axis_contract)
+target_include_directories(telecosim_axis_contract PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/fmu)
+target_link_libraries(telecosim_axis_contract PUBLIC telecosim::fmu_framework)
+set_target_properties(telecosim_axis_contract PROPERTIES POSITION_INDEPENDENT_CODE ON)
+telecosim_warnings(telecosim_axis_contract)
+
 telecosim_add_fmu(NAME telehandler_twin SOURCES fmu/telehandler_twin.cpp
-                  LINK_LIBRARIES telecosim::plant RESOURCES resources)
+                  LINK_LIBRARIES telecosim::plant telecosim::axis_contract RESOURCES resources)

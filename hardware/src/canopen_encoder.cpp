@@ -17,6 +17,21 @@ CanMessage standard(std::uint32_t id, std::initializer_list<std::uint8_t> bytes)
 
 }  // namespace
 
+EncoderConfig basket_encoder_config() {
+  EncoderConfig c;
+  c.node_id = 0x11;
+  return c;
+}
+
+EncoderConfig winch_encoder_config() {
+  EncoderConfig c;
+  c.node_id = 0x12;
+  c.single_turn = false;
+  c.counter_bits = 24;
+  c.counts_per_unit = 10000;
+  return c;
+}
+
 CanopenEncoder::CanopenEncoder(const EncoderConfig& config) : config_(config) {}
 
 CanMessage CanopenEncoder::heartbeat(std::uint8_t node, std::uint8_t state) {

@@ -20,13 +20,23 @@ std::uint32_t raw_counts(const EncoderConfig& e, double position) {
 
 }  // namespace
 
-VirtualEcuConfig::VirtualEcuConfig() {
-  basket.node_id = 0x11;
-  winch.node_id = 0x12;
-  winch.single_turn = false;
-  winch.counter_bits = 24;
-  winch.counts_per_unit = 10000;
+std::unique_ptr<plant::Twin> load_twin(const std::filesystem::path& urdf,
+                                       const std::filesystem::path& parameter_file,
+                                       const std::array<double, kAxisCount>& pose) {
+  plant::RobotDescription robot = plant::load_urdf(urdf);
+  const plant::RobotDescription& r = robot;
+  plant::TwinParameters p = plant::load_twin_parameters(parameter_file, [&](const std::string& j) {
+    const auto joint = r.find_joint(j);
+    if (!joint) throw std::runtime_error(urdf.string() + " has no joint '" + j + "'");
+    return r.joints[*joint].type != plant::JointType::kPrismatic;
+  });
+  auto twin = std::make_unique<plant::Twin>(std::move(robot), std::move(p));
+  twin->set_configuration(pose, 0.0);
+  return twin;
 }
+
+VirtualEcuConfig::VirtualEcuConfig()
+    : basket(basket_encoder_config()), winch(winch_encoder_config()) {}
 
 VirtualEcu::VirtualEcu(std::unique_ptr<plant::Twin> twin, const VirtualEcuConfig& config)
     : twin_(std::move(twin)), config_(config) {}
@@ -107,11 +117,11 @@ std::vector<CanMessage> VirtualEcu::step() {
   const Addresses& ad = config_.addresses;
   std::vector<CanMessage> out{
       encode_status(s, ad),
-      encode_positions(kPgnPositionsSlewLuff, twin_->axis_position(kSlew),
-                       twin_->axis_position(kLuff), sequence_, ad),
-      encode_positions(kPgnPositionsExtensionFork, twin_->axis_position(kExtension),
-                       twin_->axis_position(kFork), sequence_, ad),
-      encode_positions(kPgnPositionsCrane, twin_->axis_position(kCrane), std::nullopt, sequence_,
+      encode_positions(kPgnPositionsSlewLuff, twin_->measured_position(kSlew),
+                       twin_->measured_position(kLuff), sequence_, ad),
+      encode_positions(kPgnPositionsExtensionFork, twin_->measured_position(kExtension),
+                       twin_->measured_position(kFork), sequence_, ad),
+      encode_positions(kPgnPositionsCrane, twin_->measured_position(kCrane), std::nullopt, sequence_,
                        ad)};
   ++sequence_;
   const std::array<std::pair<const EncoderConfig*, Axis>, 2> encoders{
@@ -121,7 +131,7 @@ std::vector<CanMessage> VirtualEcu::step() {
     out.push_back(CanopenEncoder::heartbeat(e.node_id, encoder_operational_[k] ? 0x05 : 0x7F));
     if (encoder_operational_[k]) {
       out.push_back(CanopenEncoder::tpdo_position(
-          e.node_id, raw_counts(e, twin_->axis_position(encoders[k].second))));
+          e.node_id, raw_counts(e, twin_->measured_position(encoders[k].second))));
     }
   }
   return out;

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include <atomic>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <fstream>
@@ -11,7 +12,9 @@
 #include <sstream>
 
 #include "telecosim/fmu_import/instance.hpp"
+#include "telecosim/hardware/can_channel.hpp"
 #include "telecosim/hardware/virtual_bus.hpp"
+#include "telecosim/hardware/virtual_ecu.hpp"
 #include "telecosim/master/comparison.hpp"
 #include "telecosim/master/config.hpp"
 #include "telecosim/master/csv_table.hpp"
@@ -29,6 +32,47 @@ namespace fs = std::filesystem;
 std::atomic<bool> g_stop{false};
 
 extern "C" void on_signal(int) { g_stop.store(true); }
+
+/// `telecosim ecu`: serve the virtual ECU on a bus until Ctrl-C or until the
+/// bus goes away.
+int run_ecu(const std::string& bus, const std::string& urdf, const std::string& parameters,
+            double step_s, bool real_time) {
+  namespace hw = telecosim::hardware;
+  if (bus.rfind("unix:", 0) != 0) {
+    throw std::invalid_argument("--bus '" + bus + "': the virtual ECU serves unix:PATH buses");
+  }
+  hw::VirtualEcuConfig config;
+  config.step_s = step_s;
+  hw::VirtualEcu ecu(hw::load_twin(urdf, parameters, {0.0, 0.3, 2.0, -0.3, 0.0, 0.0, 1.0}), config);
+  hw::CanChannel channel = hw::CanChannel::connect_unix(bus.substr(5));
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  auto send = [&](const std::vector<hw::CanMessage>& frames) {
+    for (const hw::CanMessage& m : frames) {
+      if (!channel.write(m)) throw hw::CanError("bus " + bus + ": send buffer full");
+    }
+  };
+  send(ecu.boot());
+  std::fprintf(stderr, "virtual ECU on %s, %s, %.3f s per step\n", bus.c_str(),
+               real_time ? "real time" : "lockstep on SYNC", step_s);
+  const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double>(step_s));
+  auto next_tick = std::chrono::steady_clock::now() + period;
+  while (!g_stop.load()) {
+    if (channel.wait_readable(std::chrono::milliseconds(real_time ? 1 : 100))) {
+      while (auto frame = channel.read()) {
+        if (!frame->error_frame) send(ecu.receive(frame->message));
+      }
+    }
+    if (real_time && std::chrono::steady_clock::now() >= next_tick) {
+      send(ecu.step());
+      next_tick += period;
+    }
+  }
+  std::fprintf(stderr, "virtual ECU stopped: %ld rejected frames, %ld stale cycles\n",
+               ecu.rejected_frames(), ecu.stale_cycles());
+  return 0;
+}
 
 std::string format(const std::optional<double>& v) {
   if (!v) return "n/a";
@@ -275,6 +319,19 @@ int main(int argc, char** argv) {
                        "probability one bit of a frame is flipped");
   vbus_cmd->add_option("--seed", vbus_faults.seed, "seed of the fault injection");
 
+  std::string ecu_bus;
+  std::string ecu_urdf = TELECOSIM_PLANT_RESOURCES "/telehandler.urdf";
+  std::string ecu_parameters = TELECOSIM_PLANT_RESOURCES "/telehandler.yaml";
+  double ecu_step_s = 0.01;
+  bool ecu_real_time = false;
+  auto* ecu_cmd = app.add_subcommand(
+      "ecu", "the virtual telehandler ECU: the twin behind the CAN protocol (lockstep on SYNC)");
+  ecu_cmd->add_option("--bus", ecu_bus, "unix:PATH of a telecosim vbus")->required();
+  ecu_cmd->add_option("--urdf", ecu_urdf, "URDF of the machine");
+  ecu_cmd->add_option("--parameters", ecu_parameters, "axis parameters (YAML)");
+  ecu_cmd->add_option("--step", ecu_step_s, "machine time per SYNC (or per real-time tick) [s]");
+  ecu_cmd->add_flag("--real-time", ecu_real_time, "step on the wall clock instead of on SYNC");
+
   CLI11_PARSE(app, argc, argv);
   auto split = [](const std::string& text) {
     std::vector<std::string> parts;
@@ -301,6 +358,7 @@ int main(int argc, char** argv) {
                    bus.dropped(), bus.corrupted());
       return 0;
     }
+    if (*ecu_cmd) return run_ecu(ecu_bus, ecu_urdf, ecu_parameters, ecu_step_s, ecu_real_time);
     if (*compare_cmd) {
       std::vector<fs::path> files(compare_configs.begin(), compare_configs.end());
       const auto algorithms = split(algorithms_text);

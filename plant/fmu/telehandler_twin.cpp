@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "axis_contract.hpp"
 #include "telecosim/fmu/slave.hpp"
 #include "telecosim/plant/twin.hpp"
 
@@ -22,34 +23,12 @@ namespace {
 
 namespace pl = telecosim::plant;
 
-struct AxisName {
-  const char* name;
-  bool revolute;
-};
-constexpr std::array<AxisName, 7> kAxes{{{"slew", true},
-                                         {"luff", true},
-                                         {"extension", false},
-                                         {"fork", true},
-                                         {"basket", true},
-                                         {"crane", true},
-                                         {"winch", false}}};
-constexpr std::array<const char*, 9> kJoints{
-    "base_to_cylinder_joint",         "cylinder_to_arm1_joint",
-    "arm_link1_to_arm2_joint",        "arm_link2_to_arm3_joint",
-    "arm_link3_to_arm4_joint",        "arm_link4_to_armFork_joint",
-    "basket_link_to_armFork_joint",   "basket_crane_link_to_basket_link",
-    "winch_link_to_basket_crane_link"};
-constexpr std::array<double, 7> kInitialPose{0.0, 0.3, 2.0, -0.3, 0.0, 0.0, 1.0};
+using namespace axis_contract;
 
-constexpr fmi2ValueReference kCmd = 0, kTauExt = 10, kQ = 20, kQd = 30, kInitial = 40, kJoint = 50,
-                             kPayload = 100;
-constexpr fmi2ValueReference kSaturated = 0, kStalled = 10, kFault = 20, kReady = 21,
-                             kEnableFriction = 30, kEnableBacklash = 31, kEnableCompliance = 32;
-constexpr fmi2ValueReference kUrdfFile = 0, kParameterFile = 1;
-
-fmi2ValueReference at(fmi2ValueReference block, std::size_t i) {
-  return block + static_cast<fmi2ValueReference>(i);
-}
+constexpr fmi2ValueReference kEnableFriction = kFirstOwnBoolean,
+                             kEnableBacklash = kFirstOwnBoolean + 1,
+                             kEnableCompliance = kFirstOwnBoolean + 2;
+constexpr fmi2ValueReference kUrdfFile = kFirstOwnString, kParameterFile = kFirstOwnString + 1;
 
 class TelehandlerTwin final : public Slave {
  public:
@@ -185,46 +164,7 @@ class TelehandlerTwin final : public Slave {
 };
 
 std::vector<Variable> variables() {
-  std::vector<Variable> v;
-  for (std::size_t a = 0; a < kAxes.size(); ++a) {
-    const std::string n = kAxes[a].name;
-    const std::string unit = kAxes[a].revolute ? "rad" : "m";
-    Variable cmd = real_input("cmd." + n, at(kCmd, a), 0.0, "1",
-                              "drive command, -1..1 = full valve either way (int8-quantised)");
-    cmd.min = -1;
-    cmd.max = 1;
-    v.push_back(cmd);
-    v.push_back(real_input("tau_ext." + n, at(kTauExt, a), 0.0, kAxes[a].revolute ? "N.m" : "N",
-                           "external disturbance effort on the axis"));
-    v.push_back(real_output("q." + n, at(kQ, a), unit, "measured position (encoder)"));
-    v.push_back(real_output("qd." + n, at(kQd, a), unit + "/s", "velocity estimate"));
-    v.push_back(real_parameter("initial." + n, at(kInitial, a), kInitialPose[a], unit,
-                               "initial position (static equilibrium)"));
-    v.push_back(Variable{.name = "saturated." + n,
-                         .value_reference = at(kSaturated, a),
-                         .type = VariableType::kBoolean,
-                         .causality = Causality::kOutput,
-                         .variability = Variability::kDiscrete,
-                         .description = "actuator effort at its limit (eq. 4a)"});
-    v.push_back(Variable{.name = "stalled." + n,
-                         .value_reference = at(kStalled, a),
-                         .type = VariableType::kBoolean,
-                         .causality = Causality::kOutput,
-                         .variability = Variability::kDiscrete,
-                         .description = "commanded but not moving for 0.5 s"});
-  }
-  for (std::size_t j = 0; j < kJoints.size(); ++j) {
-    v.push_back(real_output(std::string("joint.") + kJoints[j], at(kJoint, j),
-                            j == 2 || j == 3 || j == 4 || j == 8 ? "m" : "rad",
-                            "URDF joint position (for visualisation)"));
-  }
-  Variable payload = real_input("payload_mass_kg", kPayload, 0.0, "kg",
-                                "mass hanging on the hook (engages/releases the panel)");
-  payload.min = 0;
-  payload.max = 10000;
-  v.push_back(payload);
-  v.push_back(boolean_output("fault", kFault, "non-finite state or input; outputs frozen"));
-  v.push_back(boolean_output("ready", kReady, "initialised and not faulted"));
+  std::vector<Variable> v = axis_contract::variables("non-finite state or input; outputs frozen");
   for (const auto& [name, vr, what] :
        {std::tuple{"enable_friction", kEnableFriction, "Stribeck friction and stiction (eq. 3)"},
         std::tuple{"enable_backlash", kEnableBacklash, "backlash with restitution (eq. 1)"},

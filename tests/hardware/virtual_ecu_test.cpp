@@ -6,43 +6,30 @@
 
 #include <cmath>
 
-#include "telecosim/hardware/gateway_client.hpp"
+#include "telecosim/hardware/telehandler_host.hpp"
 
 namespace telecosim::hardware {
 namespace {
 
 std::unique_ptr<plant::Twin> make_twin() {
-  plant::RobotDescription robot = plant::load_urdf(TELECOSIM_TELEHANDLER_URDF);
-  const plant::RobotDescription& r = robot;
-  plant::TwinParameters p =
-      plant::load_twin_parameters(TELECOSIM_TELEHANDLER_PARAMETERS, [&](const std::string& j) {
-        return r.joints[*r.find_joint(j)].type != plant::JointType::kPrismatic;
-      });
-  auto twin = std::make_unique<plant::Twin>(std::move(robot), std::move(p));
-  twin->set_configuration({0.0, 0.3, 2.0, -0.3, 0.0, 0.0, 1.0}, 0.0);
-  return twin;
+  return load_twin(TELECOSIM_TELEHANDLER_URDF, TELECOSIM_TELEHANDLER_PARAMETERS,
+                   {0.0, 0.3, 2.0, -0.3, 0.0, 0.0, 1.0});
 }
 
 /// One host cycle of 10 ms in lockstep: commands, then SYNC, then feedback.
 struct Rig {
   VirtualEcuConfig ecu_config;
   VirtualEcu ecu{make_twin(), ecu_config};
-  GatewayClient gateway{GatewayClientConfig{}};
-  CanopenEncoder basket{ecu_config.basket};
-  CanopenEncoder winch{ecu_config.winch};
+  TelehandlerHost host{TelehandlerHostConfig{}};
+  GatewayClient& gateway = host.gateway();
+  const CanopenEncoder& basket = host.basket();
+  const CanopenEncoder& winch = host.winch();
 
   void deliver(const std::vector<CanMessage>& frames) {
-    for (const CanMessage& m : frames) {
-      gateway.receive(m);
-      basket.receive(m);
-      winch.receive(m);
-    }
+    for (const CanMessage& m : frames) host.receive(m);
   }
   void cycle() {
-    std::vector<CanMessage> to_ecu = gateway.process(10'000);
-    for (CanopenEncoder* e : {&basket, &winch}) {
-      for (const CanMessage& m : e->process(10'000)) to_ecu.push_back(m);
-    }
+    std::vector<CanMessage> to_ecu = host.process(10'000);
     std::vector<CanMessage> replies;
     for (const CanMessage& m : to_ecu) {
       for (const CanMessage& r : ecu.receive(m)) replies.push_back(r);
@@ -70,27 +57,29 @@ TEST(VirtualEcu, LockstepMatchesTheTwinWithinTheProtocolResolution) {
   auto direct = make_twin();
   direct->advance(10 * 5);  // the 10 bring-up steps at rest
   const std::array<double, kAxisCount> command{0.3, 0.4, -0.2, 0.25, 0.5, 0.0, 0.3};
-  double worst_rad = 0, worst_m = 0;
+  double worst_gateway = 0, worst_encoder = 0;
   for (int n = 0; n < 200; ++n) {
     rig.gateway.set_commands(n < 100 ? command : std::array<double, kAxisCount>{});
     rig.cycle();
     const std::array<std::int8_t, kAxisCount> sent = rig.gateway.sent_drive();
     for (std::size_t a = 0; a < kAxisCount; ++a) direct->set_command(a, drive_fraction(sent[a]));
     direct->advance(5);
-    for (std::size_t a : {0u, 1u, 3u, 5u}) {
-      worst_rad =
-          std::max(worst_rad, std::abs(*rig.gateway.position(a) - direct->axis_position(a)));
+    for (std::size_t a : {0u, 1u, 2u, 3u, 5u}) {
+      worst_gateway = std::max(worst_gateway,
+                               std::abs(*rig.gateway.position(a) - direct->measured_position(a)));
     }
-    worst_m = std::max(worst_m, std::abs(*rig.gateway.position(2) - direct->axis_position(2)));
-    worst_rad = std::max(
-        worst_rad,
-        std::abs(std::remainder(*rig.basket.position() - direct->axis_position(4), 2 * M_PI)));
-    worst_m = std::max(worst_m, std::abs(*rig.winch.position() - direct->axis_position(6)));
+    worst_encoder = std::max(
+        worst_encoder,
+        std::abs(std::remainder(*rig.basket.position() - direct->measured_position(4), 2 * M_PI)));
+    worst_encoder =
+        std::max(worst_encoder, std::abs(*rig.winch.position() - direct->measured_position(6)));
   }
-  // Bounds: the gateway's 1e-5 unit (half a count), the basket encoder's
-  // 2 pi / 4096 and the winch encoder's 1e-4 m (half a count).
-  EXPECT_LT(worst_rad, 0.5 * 2 * M_PI / 4096 + 1e-9);
-  EXPECT_LT(worst_m, 0.5e-4 + 1e-9);
+  // The ECU reports what the twin's sensors read. Bounds: half the
+  // gateway's 1e-5 unit; the CANopen encoders carry the twin's readings
+  // exactly (2 pi / 4096 per count is the basket's resolution, and the
+  // winch's 1e-3 m is ten counts of 1e-4 m).
+  EXPECT_LT(worst_gateway, 0.5e-5 + 1e-12);
+  EXPECT_LT(worst_encoder, 1e-7);  // floating-point rounding of the count scaling
   // It really moved: about 0.4 x 0.08 rad/s x 1 s on the luff.
   EXPECT_GT(std::abs(direct->axis_position(1) - 0.3), 0.02);
 }

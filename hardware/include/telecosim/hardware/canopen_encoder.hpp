@@ -43,6 +43,12 @@ struct EncoderConfig {
   std::uint32_t sdo_timeout_us = 100'000;
 };
 
+/// The telehandler's two added encoders (docs/can-protocol.md): the basket's
+/// single-turn encoder at node 0x11, the winch's 24-bit multi-turn at 0x12
+/// (1e-4 m per count).
+[[nodiscard]] EncoderConfig basket_encoder_config();
+[[nodiscard]] EncoderConfig winch_encoder_config();
+
 class CanopenEncoder {
  public:
   enum class State { kWaitingForBoot, kConfiguring, kStarting, kOperational, kStale };

@@ -17,6 +17,7 @@
 /// time close every valve (neutral) and disable.
 
 #include <array>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -35,6 +36,13 @@ struct VirtualEcuConfig {
   EncoderConfig winch;   ///< node 0x12, multi-turn
   VirtualEcuConfig();
 };
+
+/// The twin of `urdf` with the axis parameters of `parameter_file`, at rest
+/// in `pose` (slew, luff, extension, fork, basket, crane, winch).
+/// @throws std::runtime_error naming the file at fault.
+[[nodiscard]] std::unique_ptr<plant::Twin> load_twin(const std::filesystem::path& urdf,
+                                                     const std::filesystem::path& parameter_file,
+                                                     const std::array<double, kAxisCount>& pose);
 
 class VirtualEcu {
  public:

@@ -1,0 +1,49 @@
+# The step response of step_response.yaml, hardware in the loop: the plant is
+# telehandler_can.fmu on a userspace CAN bus with the virtual ECU (the twin
+# behind the machine's CAN protocol) in lockstep. The one changed line is the
+# plant's fmu (plus its bus parameters). Start the bus and the ECU first:
+#   build/default/master/telecosim vbus /tmp/telecosim-vbus.sock &
+#   build/default/master/telecosim ecu --bus unix:/tmp/telecosim-vbus.sock &
+#   build/default/master/telecosim run examples/step_response_hil.yaml
+simulation:
+  stop_time_s: 12
+  step_size_s: 0.01
+  order: [ref, plant, ctrl]
+components:
+  ref:
+    fmu: ../build/default/fmus/reference.fmu
+    parameters:
+      signal.slew.kind: step
+      signal.slew.amplitude: 0.2
+      signal.slew.start_time_s: 1.0
+      signal.luff.kind: step
+      signal.luff.offset: 0.3
+      signal.luff.amplitude: 0.1
+      signal.luff.start_time_s: 1.0
+      signal.extension.kind: step
+      signal.extension.offset: 2.0
+      signal.extension.amplitude: 1.0
+      signal.extension.start_time_s: 1.0
+      signal.fork.kind: step
+      signal.fork.offset: -0.3
+      signal.fork.amplitude: -0.1
+      signal.fork.start_time_s: 1.0
+      signal.winch.offset: 1.0
+  ctrl:
+    fmu: ../build/default/fmus/joint_controller.fmu
+    parameters: {algorithm: fopid_p, gains_file: gains/table1.yaml}
+  plant:
+    fmu: ../build/default/fmus/telehandler_can.fmu
+    parameters: {bus: "unix:/tmp/telecosim-vbus.sock", lockstep: true, command_period_s: 0.01}
+connections:
+  - ref.ref.* -> ctrl.ref.*
+  - ctrl.cmd.* -> plant.cmd.*
+  - plant.q.* -> ctrl.q.*
+record:
+  file: ../results/step_response_hil.csv
+  variables: [ref.ref.*, plant.q.*, ctrl.cmd.*, ctrl.saturated.*, plant.comm_ok, plant.fault_code]
+metrics:
+  - {name: slew, reference: ref.ref.slew, measured: plant.q.slew, command: ctrl.cmd.slew, saturated: ctrl.saturated.slew}
+  - {name: luff, reference: ref.ref.luff, measured: plant.q.luff, command: ctrl.cmd.luff, saturated: ctrl.saturated.luff}
+  - {name: extension, reference: ref.ref.extension, measured: plant.q.extension, command: ctrl.cmd.extension, saturated: ctrl.saturated.extension}
+  - {name: fork, reference: ref.ref.fork, measured: plant.q.fork, command: ctrl.cmd.fork, saturated: ctrl.saturated.fork}

@@ -1,0 +1,340 @@
+/// @file
+/// telehandler_can.fmu: the real machine (or the virtual ECU) over CAN,
+/// behind exactly the twin's axis contract (DESIGN.md section 4) plus
+/// comm_ok, fault_code and feedback ages. Swapping the plant for the
+/// machine is the one config line `fmu: telehandler_can.fmu`.
+///
+/// Lifecycle, in the ros2_control spirit: fmi2ExitInitializationMode opens
+/// the bus and requires fresh feedback from the gateway and both encoders
+/// (no motion); the machine is then enabled with zero commands. Each
+/// fmi2DoStep(t, H) runs H / command_period_s protocol cycles; a latched fault
+/// (stale feedback, repeated bad frames, a gateway or encoder fault) sends
+/// neutral with the stop bit and discards the step, so the master stops with
+/// its results kept. fmi2Terminate and fmi2FreeInstance send neutral and
+/// disable. The state cannot be saved or restored: a machine cannot roll back.
+///
+/// Timing: in lockstep (the virtual ECU) each cycle sends the commands, then
+/// a CANopen SYNC, and waits (up to response_timeout_s of wall time) for the
+/// ECU's answer, which ends with the winch encoder's frames; otherwise each
+/// cycle lasts command_period_s of wall time. tau_ext, initial.* and
+/// payload_mass_kg belong to the twin: the machine has its own.
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+#include "axis_contract.hpp"
+#include "telecosim/fmu/slave.hpp"
+#include "telecosim/hardware/can_channel.hpp"
+#include "telecosim/hardware/telehandler_host.hpp"
+
+namespace telecosim::fmu {
+namespace {
+
+namespace hw = telecosim::hardware;
+using namespace axis_contract;
+using Clock = std::chrono::steady_clock;
+
+constexpr fmi2ValueReference kCommOk = kFirstOwnBoolean, kEnabled = kFirstOwnBoolean + 1,
+                             kLockstep = kFirstOwnBoolean + 2;
+constexpr fmi2ValueReference kCommandPeriod = kFirstOwnReal, kFeedbackTimeout = kFirstOwnReal + 1,
+                             kResponseTimeout = kFirstOwnReal + 2,
+                             kStartupTimeout = kFirstOwnReal + 3, kMaxRate = kFirstOwnReal + 4,
+                             kFeedbackAge = kFirstOwnReal + 5, kBasketAge = kFirstOwnReal + 6;
+constexpr fmi2ValueReference kFaultCode = kFirstOwnInteger, kRejected = kFirstOwnInteger + 1,
+                             kBadFramesToFault = kFirstOwnInteger + 2,
+                             kHostAddress = kFirstOwnInteger + 3,
+                             kGatewayAddress = kFirstOwnInteger + 4;
+constexpr fmi2ValueReference kBus = kFirstOwnString;
+constexpr std::uint32_t kSyncId = 0x080;
+
+/// The bus named by the `bus` parameter: `unix:PATH` (telecosim vbus) or a
+/// SocketCAN interface name.
+hw::CanChannel open_bus(const std::string& bus) {
+  if (bus.empty()) throw std::invalid_argument("parameter 'bus' is empty (can0 or unix:PATH)");
+  if (bus.rfind("unix:", 0) == 0) return hw::CanChannel::connect_unix(bus.substr(5));
+  if (bus.find("://") != std::string::npos) {
+    throw std::invalid_argument("parameter 'bus' = '" + bus +
+                                "': unsupported scheme (use can0 or unix:PATH)");
+  }
+  return hw::CanChannel::open_socketcan(bus);
+}
+
+class TelehandlerCan final : public Slave {
+ public:
+  explicit TelehandlerCan(const SlaveContext& context) : Slave(context) {}
+  ~TelehandlerCan() override { go_neutral(); }
+
+ protected:
+  void DoExitInitializationMode() override {
+    const double period_s = real(kCommandPeriod);
+    if (!(period_s >= 1e-3 && period_s <= 1.0)) {
+      throw std::invalid_argument("command_period_s = " + std::to_string(period_s) +
+                                  " is outside [0.001, 1] s");
+    }
+    period_us_ = static_cast<std::uint32_t>(std::lround(period_s * 1e6));
+    hw::TelehandlerHostConfig config;
+    config.gateway.addresses.host = address(kHostAddress, "host_address");
+    config.gateway.addresses.gateway = address(kGatewayAddress, "gateway_address");
+    config.gateway.command_period_us = period_us_;
+    config.gateway.feedback_timeout_us =
+        static_cast<std::uint32_t>(std::lround(real(kFeedbackTimeout) * 1e6));
+    config.gateway.bad_frames_to_fault = integer(kBadFramesToFault);
+    config.gateway.max_command_rate_per_s = real(kMaxRate);
+    channel_.emplace(open_bus(string(kBus)));
+    host_ = std::make_unique<hw::TelehandlerHost>(config);
+
+    // Bring-up: feedback from the gateway and both encoders, no motion.
+    const auto deadline = Clock::now() + seconds(real(kStartupTimeout));
+    while (!host_->comm_ok()) {
+      if (Clock::now() > deadline) {
+        throw std::runtime_error("no feedback on bus '" + string(kBus) + "' within " +
+                                 std::to_string(real(kStartupTimeout)) +
+                                 " s (startup_timeout_s): fault_code " +
+                                 std::to_string(static_cast<int>(host_->fault())) +
+                                 "; is the machine (or telecosim ecu) on the bus?");
+      }
+      cycle();
+    }
+    if (!host_->gateway().request_enable(true)) {
+      throw std::runtime_error("the gateway refused to enable");
+    }
+    for (std::size_t a = 0; a < kAxes.size(); ++a) previous_[a] = *host_->position(a);
+    write_outputs(0.0);
+  }
+
+  StepResult DoStep(double current_time_s, double step_s) override {
+    const double cycles_real = step_s * 1e6 / period_us_;
+    const long cycles = std::lround(cycles_real);
+    if (cycles < 1 || std::abs(cycles_real - static_cast<double>(cycles)) > 1e-9 * cycles_real) {
+      throw std::invalid_argument("communication step " + std::to_string(step_s) +
+                                  " s is not a whole multiple of command_period_s " +
+                                  std::to_string(period_us_ * 1e-6) + " s");
+    }
+    std::array<double, hw::kAxisCount> commands{};
+    for (std::size_t a = 0; a < kAxes.size(); ++a) commands[a] = real(at(kCmd, a));
+    host_->gateway().set_commands(commands);
+    for (long n = 0; n < cycles; ++n) {
+      cycle();
+      if (host_->fault() != hw::HostFault::kNone) {
+        go_neutral();
+        write_outputs(step_s);
+        return StepResult::discard(current_time_s,
+                                   "machine fault, neutral sent: fault_code " +
+                                       std::to_string(static_cast<int>(host_->fault())),
+                                   true);
+      }
+    }
+    write_outputs(step_s);
+    return StepResult::ok();
+  }
+
+  void DoTerminate() override { go_neutral(); }
+
+  void DoReset() override {
+    go_neutral();
+    host_.reset();
+    channel_.reset();
+  }
+
+ private:
+  static Clock::duration seconds(double s) {
+    return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+  }
+
+  std::uint8_t address(fmi2ValueReference vr, const char* name) {
+    const int v = integer(vr);
+    if (v < 0 || v > 253) {
+      throw std::invalid_argument(std::string(name) + " = " + std::to_string(v) +
+                                  " is not a J1939 address (0..253)");
+    }
+    return static_cast<std::uint8_t>(v);
+  }
+
+  void send(const hw::CanMessage& m) {
+    if (!channel_->write(m)) throw hw::CanError("bus '" + string(kBus) + "': send buffer full");
+  }
+
+  /// Feed what has arrived until `done()` or `deadline`.
+  template <typename Done>
+  void receive_until(Clock::time_point deadline, Done done) {
+    while (!done()) {
+      const auto left =
+          std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
+      if (left.count() <= 0 && !channel_->wait_readable(std::chrono::milliseconds(0))) return;
+      if (!channel_->wait_readable(std::max(left, std::chrono::milliseconds(0)))) continue;
+      while (std::optional<hw::ReceivedFrame> f = channel_->read()) {
+        if (!f->error_frame) {
+          host_->receive(f->message);
+          note(f->message);
+        }
+        if (done()) return;
+      }
+    }
+  }
+
+  /// Lockstep: the ECU's answer to a SYNC ends with the winch encoder's
+  /// heartbeat, followed by its position when it is operational.
+  void note(const hw::CanMessage& m) {
+    const std::uint8_t winch = hw::winch_encoder_config().node_id;
+    if (!m.extended && m.id == 0x700u + winch && m.length >= 1) {
+      awaiting_winch_position_ = m.data[0] == 0x05;
+      answered_ = !awaiting_winch_position_;
+    } else if (!m.extended && m.id == 0x180u + winch && awaiting_winch_position_) {
+      awaiting_winch_position_ = false;
+      answered_ = true;
+    }
+  }
+
+  /// One protocol cycle of command_period_s.
+  void cycle() {
+    const auto start = Clock::now();
+    for (const hw::CanMessage& m : host_->process(period_us_)) send(m);
+    if (boolean(kLockstep)) {
+      hw::CanMessage sync;
+      sync.id = kSyncId;
+      sync.extended = false;
+      sync.length = 0;
+      answered_ = false;
+      awaiting_winch_position_ = false;
+      send(sync);
+      receive_until(start + seconds(real(kResponseTimeout)), [&] { return answered_; });
+    } else {
+      receive_until(start + std::chrono::microseconds(period_us_), [] { return false; });
+    }
+  }
+
+  /// Neutral with the stop bit (or disabled), sent once, whatever the state.
+  void go_neutral() noexcept {
+    if (!host_ || !channel_) return;
+    try {
+      host_->gateway().set_commands({});
+      host_->gateway().request_enable(false);
+      for (const hw::CanMessage& m : host_->process(period_us_)) {
+        if (m.extended) (void)channel_->write(m);
+      }
+    } catch (const std::exception&) {
+      // The bus is gone: the gateway's own timeout makes the machine neutral.
+    }
+  }
+
+  void write_outputs(double step_s) {
+    constexpr double kPi = 3.14159265358979323846;
+    const hw::Status& status = host_->gateway().status();
+    for (std::size_t a = 0; a < kAxes.size(); ++a) {
+      const double q = host_->position(a).value_or(previous_[a]);
+      double dq = q - previous_[a];
+      if (a == hw::TelehandlerHost::kBasket) dq = std::remainder(dq, 2 * kPi);
+      real(at(kQ, a)) = q;
+      real(at(kQd, a)) = step_s > 0 ? dq / step_s : 0.0;
+      previous_[a] = q;
+      set_boolean(at(kSaturated, a), (status.saturated_mask >> a) & 1u);
+      set_boolean(at(kStalled, a), (status.stalled_mask >> a) & 1u);
+    }
+    for (std::size_t j = 0; j < kJoints.size(); ++j) {
+      // The telescope's three stages share the measured extension equally.
+      const double q = real(at(kQ, kJointAxis[j]));
+      real(at(kJoint, j)) = kJointAxis[j] == 2 ? q / 3.0 : q;
+    }
+    const bool fault = host_->fault() != hw::HostFault::kNone;
+    if (fault && !boolean(kFault)) {
+      log(fmi2Warning, "logStatusWarning",
+          "machine fault " + std::to_string(static_cast<int>(host_->fault())) +
+              "; neutral and stop sent");
+    }
+    set_boolean(kFault, fault);
+    set_boolean(kReady, !fault && host_->gateway().enabled());
+    set_boolean(kCommOk, host_->comm_ok());
+    set_boolean(kEnabled, host_->gateway().enabled());
+    integer(kFaultCode) = static_cast<int>(host_->fault());
+    integer(kRejected) = static_cast<int>(host_->gateway().rejected_frames());
+    real(kFeedbackAge) = host_->gateway().feedback_age_us() * 1e-6;
+  }
+
+  std::optional<hw::CanChannel> channel_;
+  std::unique_ptr<hw::TelehandlerHost> host_;
+  std::uint32_t period_us_ = 20'000;
+  std::array<double, 7> previous_{};
+  bool answered_ = false;
+  bool awaiting_winch_position_ = false;
+};
+
+Variable own(std::string name, fmi2ValueReference vr, VariableType type, Causality causality,
+             StartValue start, std::string unit, std::string description) {
+  Variable v{.name = std::move(name),
+             .value_reference = vr,
+             .type = type,
+             .causality = causality,
+             .variability =
+                 causality == Causality::kParameter ? Variability::kFixed : Variability::kDiscrete,
+             .start = start,
+             .unit = std::move(unit),
+             .description = std::move(description)};
+  return v;
+}
+
+std::vector<Variable> variables() {
+  std::vector<Variable> v = axis_contract::variables(
+      "latched machine fault (see fault_code); neutral and stop sent until reset");
+  const auto out = Causality::kOutput;
+  const auto par = Causality::kParameter;
+  v.push_back(boolean_output("comm_ok", kCommOk,
+                             "fresh feedback from the gateway and both encoders, no fault"));
+  v.push_back(boolean_output("enabled", kEnabled, "the host has the machine enabled"));
+  v.push_back(own("fault_code", kFaultCode, VariableType::kInteger, out, {}, "",
+                  "0 none, 1 stale feedback, 2 repeated bad frames, 3 gateway fault, "
+                  "4 basket encoder, 5 winch encoder"));
+  v.push_back(own("rejected_frames", kRejected, VariableType::kInteger, out, {}, "",
+                  "gateway frames rejected (CRC, counter, value, length)"));
+  v.push_back(real_output("feedback_age_s", kFeedbackAge, "s",
+                          "time since the last complete gateway feedback"));
+  v.push_back(
+      string_parameter("bus", kBus, "can0", "can0 (SocketCAN) or unix:PATH (telecosim vbus)"));
+  v.push_back(own("lockstep", kLockstep, VariableType::kBoolean, par, false, "",
+                  "send a CANopen SYNC per cycle and wait for its answer (telecosim ecu)"));
+  v.push_back(real_parameter("command_period_s", kCommandPeriod, 0.02, "s",
+                             "period of the command frames (communication steps are multiples)"));
+  v.push_back(real_parameter("feedback_timeout_s", kFeedbackTimeout, 0.1, "s",
+                             "feedback older than this latches a stale-feedback fault"));
+  v.push_back(real_parameter("response_timeout_s", kResponseTimeout, 0.5, "s",
+                             "lockstep: wall time to wait for the answer to a SYNC"));
+  v.push_back(real_parameter("startup_timeout_s", kStartupTimeout, 2.0, "s",
+                             "wall time to wait for feedback at initialisation"));
+  v.push_back(real_parameter("max_command_rate_per_s", kMaxRate, 0.0, "1/s",
+                             "slew limit on each command (0 = none)"));
+  v.push_back(integer_parameter("bad_frames_to_fault", kBadFramesToFault, 5,
+                                "consecutive rejected frames that latch a fault"));
+  v.push_back(
+      integer_parameter("host_address", kHostAddress, 0x27, "J1939 source address of the host"));
+  v.push_back(integer_parameter("gateway_address", kGatewayAddress, 0x80,
+                                "J1939 address of the machine's gateway"));
+  return v;
+}
+
+}  // namespace
+
+const ModelInfo& model_info() {
+  static const ModelInfo info(ModelDefinition{
+      .model_name = "TelehandlerCan",
+      .model_identifier = "telehandler_can",
+      .description = "The telehandler over CAN (J1939 gateway + CANopen encoders), the twin's "
+                     "interface; no state save/restore: a machine cannot roll back",
+      .author = "telecosim",
+      .version = "1.0",
+      .capabilities = {.can_handle_variable_communication_step_size = true,
+                       .can_get_and_set_fmu_state = false,
+                       .can_serialize_fmu_state = false},
+      .default_experiment = {.start_time_s = 0.0, .step_size_s = 0.02},
+      .variables = variables()});
+  return info;
+}
+
+std::unique_ptr<Slave> create_slave(const SlaveContext& context) {
+  return std::make_unique<TelehandlerCan>(context);
+}
+
+}  // namespace telecosim::fmu
