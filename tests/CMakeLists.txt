@@ -103,3 +103,11 @@ telecosim_add_test(virtual_ecu_test
 target_compile_definitions(virtual_ecu_test PRIVATE
   TELECOSIM_TELEHANDLER_URDF="${PROJECT_SOURCE_DIR}/plant/resources/telehandler.urdf"
   TELECOSIM_TELEHANDLER_PARAMETERS="${PROJECT_SOURCE_DIR}/plant/resources/telehandler.yaml")
+
+telecosim_add_test(hil_test
+  SOURCES hardware/hil_test.cpp
+  LINK_LIBRARIES telecosim::master telecosim::hardware
+  FMUS telehandler_can telehandler_twin joint_controller reference first_order_lag)
+add_dependencies(hil_test telecosim)
+target_compile_definitions(hil_test PRIVATE TELECOSIM_EXECUTABLE="$<TARGET_FILE:telecosim>"
+  TELECOSIM_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
