@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -137,34 +138,53 @@ TEST(HardwareInTheLoop, StepScenarioMatchesTheTwinWithinTheProtocolResolution) {
 TEST(HardwareInTheLoop, AKilledEcuFaultsCommandsNeutralAndKeepsTheResults) {
   Rig rig;
   wait_for(rig.bus);
-  // A listener on the bus, as a CAN tool would be.
+  // A listener on the bus, as a CAN tool would be, reading all along (a
+  // client that does not read loses frames when its buffer fills).
   CanChannel listener = CanChannel::connect_unix(rig.bus);
+  std::atomic<bool> done{false};
+  std::optional<Command> last;
+  bool moved = false;
+  std::thread listen([&] {
+    const Addresses addresses;
+    Command half;
+    while (!done.load()) {
+      if (!listener.wait_readable(std::chrono::milliseconds(50))) continue;
+      while (std::optional<ReceivedFrame> f = listener.read()) {
+        FrameError error{};
+        if (decode_command_frame(f->message, addresses, half, &error) == 1) {
+          last = half;
+          for (std::int8_t d : half.drive) moved = moved || d != 0;
+        }
+      }
+    }
+  });
   const std::string config = scenario(rig.dir, "hil", rig.bus, 1e4);
   const auto csv = rig.dir.path() / "hil.csv";
-  Process hil({TELECOSIM_EXECUTABLE, "run", config});
+  const std::string log = (rig.dir.path() / "hil.log").string();
+  Process hil({TELECOSIM_EXECUTABLE, "run", config}, log);
   for (int i = 0;
        i < 500 && (!std::filesystem::exists(csv) || std::filesystem::file_size(csv) < 50'000);
        ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   rig.ecu.signal(SIGKILL);
-  EXPECT_EQ(hil.wait(), 1);                          // the master stops with an error, cleanly
+  EXPECT_EQ(hil.wait(), 1);  // the master stops with an error, cleanly
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // frames in flight
+  done.store(true);
+  listen.join();
+  std::stringstream output;
+  output << std::ifstream(log).rdbuf();
+  EXPECT_NE(output.str().find("fault_code 1"), std::string::npos) << output.str();  // stale
   const master::CsvTable t = master::read_csv(csv);  // whole rows only
   EXPECT_GT(t.rows(), 50u);
 
-  // The last command cycle on the bus is neutral. (Known gap: it still
-  // carries the enable bit; the gateway's command timeout disables.)
-  Addresses addresses;
-  std::optional<Command> last;
-  Command half;
-  while (listener.wait_readable(std::chrono::milliseconds(300))) {
-    while (std::optional<ReceivedFrame> f = listener.read()) {
-      FrameError error{};
-      if (decode_command_frame(f->message, addresses, half, &error) == 1) last = half;
-    }
-  }
+  // The machine was moving; the last command cycle on the bus is neutral and
+  // disabled, with the stop bit of a latched fault.
+  EXPECT_TRUE(moved);
   ASSERT_TRUE(last.has_value());
   for (std::int8_t d : last->drive) EXPECT_EQ(d, 0);
+  EXPECT_FALSE(last->enable);
+  EXPECT_TRUE(last->stop);
 }
 
 }  // namespace
