@@ -66,6 +66,8 @@ void CanopenEncoder::receive(const CanMessage& m) {
       start_configuration();
     } else if (state_ == State::kStarting && nmt == 0x05) {
       state_ = State::kOperational;
+    } else if (state_ == State::kStarting && nmt == 0x7F) {
+      pending_start_ = true;  // still pre-operational: the NMT start was lost, send it again
     }
     return;
   }

@@ -121,8 +121,8 @@ std::vector<CanMessage> VirtualEcu::step() {
                        twin_->measured_position(kLuff), sequence_, ad),
       encode_positions(kPgnPositionsExtensionFork, twin_->measured_position(kExtension),
                        twin_->measured_position(kFork), sequence_, ad),
-      encode_positions(kPgnPositionsCrane, twin_->measured_position(kCrane), std::nullopt, sequence_,
-                       ad)};
+      encode_positions(kPgnPositionsCrane, twin_->measured_position(kCrane), std::nullopt,
+                       sequence_, ad)};
   ++sequence_;
   const std::array<std::pair<const EncoderConfig*, Axis>, 2> encoders{
       {{&config_.basket, kBasket}, {&config_.winch, kWinch}}};

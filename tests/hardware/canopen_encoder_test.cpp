@@ -96,6 +96,28 @@ TEST(CanopenEncoder, SilenceIsStaleAndARebootReconfigures) {
   EXPECT_FALSE(client.operational());
 }
 
+TEST(CanopenEncoder, ALostNmtStartIsSentAgain) {
+  EncoderConfig c;
+  CanopenEncoder client(c);
+  client.receive(CanopenEncoder::heartbeat(c.node_id, 0x00));
+  CanMessage ack = client.process(1000).at(0);
+  ack.id = 0x580u + c.node_id;
+  ack.data = {0x60, 0x00, 0x18, 0x05, 0, 0, 0, 0};
+  client.receive(ack);
+  ASSERT_EQ(client.process(1000).size(), 1u);  // the NMT start, lost on the bus
+  EXPECT_TRUE(client.process(1000).empty());
+  // The encoder still reports pre-operational: the start goes out again.
+  client.receive(CanopenEncoder::heartbeat(c.node_id, 0x7F));
+  const auto again = client.process(1000);
+  ASSERT_EQ(again.size(), 1u);
+  EXPECT_EQ(again[0].id, 0x000u);
+  EXPECT_EQ(again[0].data[0], 0x01);
+  EXPECT_EQ(again[0].data[1], c.node_id);
+  client.receive(CanopenEncoder::heartbeat(c.node_id, 0x05));
+  client.receive(CanopenEncoder::tpdo_position(c.node_id, 5));
+  EXPECT_TRUE(client.operational());
+}
+
 TEST(CanopenEncoder, AnUnansweredSdoIsRepeated) {
   EncoderConfig c;
   CanopenEncoder client(c);

@@ -87,15 +87,23 @@ std::string scenario(const TempDir& dir, const std::string& name, const std::str
   replace("variables: [", "variables: [plant.fault, ");
   if (!bus.empty()) {
     replace("telehandler_twin.fmu", "telehandler_can.fmu\n    parameters: {bus: \"unix:" + bus +
-                                        "\", lockstep: true, command_period_s: 0.01}");
+                                        "\", lockstep: true, command_period_s: 0.01, "
+                                        "response_timeout_s: 0.05}");
   }
   return dir.write(name + ".yaml", s).string();
 }
 
+std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
 struct Rig {
+  explicit Rig(const std::vector<std::string>& faults = {}) : faults_(faults) {}
+  std::vector<std::string> faults_;
   TempDir dir;
   std::string bus = (dir.path() / "bus.sock").string();
-  Process vbus{{TELECOSIM_EXECUTABLE, "vbus", bus}};
+  Process vbus{with({TELECOSIM_EXECUTABLE, "vbus", bus}, faults_)};
   Process ecu = [&] {
     wait_for(bus);
     return Process({TELECOSIM_EXECUTABLE, "ecu", "--bus", "unix:" + bus});
@@ -185,6 +193,28 @@ TEST(HardwareInTheLoop, AKilledEcuFaultsCommandsNeutralAndKeepsTheResults) {
   for (std::int8_t d : last->drive) EXPECT_EQ(d, 0);
   EXPECT_FALSE(last->enable);
   EXPECT_TRUE(last->stop);
+}
+
+/// A run on a bus that loses or damages frames stops with the fault named,
+/// its results kept.
+void expect_fault_stop(const std::vector<std::string>& faults) {
+  Rig rig(faults);
+  const std::string log = (rig.dir.path() / "hil.log").string();
+  Process hil({TELECOSIM_EXECUTABLE, "run", scenario(rig.dir, "hil", rig.bus, 30)}, log);
+  EXPECT_EQ(hil.wait(), 1);
+  std::stringstream output;
+  output << std::ifstream(log).rdbuf();
+  EXPECT_NE(output.str().find("machine fault, neutral sent: fault_code"), std::string::npos)
+      << output.str();
+  EXPECT_GT(master::read_csv(rig.dir.path() / "hil.csv").rows(), 0u);
+}
+
+TEST(HardwareInTheLoop, CorruptedFramesLatchAFault) {
+  expect_fault_stop({"--corrupt", "0.3", "--seed", "3"});
+}
+
+TEST(HardwareInTheLoop, DroppedFramesLatchAFault) {
+  expect_fault_stop({"--drop", "0.5", "--seed", "3"});
 }
 
 }  // namespace
