@@ -27,3 +27,7 @@ target_compile_definitions(twin_bench PRIVATE
 add_executable(can_codec_bench can_codec_bench.cpp)
 target_link_libraries(can_codec_bench PRIVATE telecosim::hardware benchmark::benchmark)
 telecosim_warnings(can_codec_bench)
+
+add_executable(vbus_bench vbus_bench.cpp)
+target_link_libraries(vbus_bench PRIVATE telecosim::hardware)
+telecosim_warnings(vbus_bench)
