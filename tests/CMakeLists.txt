@@ -94,7 +94,7 @@ target_compile_definitions(experiments_test PRIVATE TELECOSIM_EXAMPLES_DIR="${PR
 telecosim_add_test(hardware_test
   SOURCES hardware/protocol_test.cpp hardware/can_channel_test.cpp
     hardware/canopen_encoder_test.cpp hardware/gateway_client_test.cpp
-    hardware/virtual_bus_test.cpp
+    hardware/virtual_bus_test.cpp hardware/socketcand_test.cpp
   LINK_LIBRARIES telecosim::hardware)
 
 telecosim_add_test(virtual_ecu_test
@@ -110,4 +110,5 @@ telecosim_add_test(hil_test
   FMUS telehandler_can telehandler_twin joint_controller reference first_order_lag)
 add_dependencies(hil_test telecosim)
 target_compile_definitions(hil_test PRIVATE TELECOSIM_EXECUTABLE="$<TARGET_FILE:telecosim>"
-  TELECOSIM_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+  TELECOSIM_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+  TELECOSIM_SOCKETCAND_PEER="${CMAKE_CURRENT_SOURCE_DIR}/hardware/socketcand_peer.py")

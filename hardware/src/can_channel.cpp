@@ -1,5 +1,7 @@
 #include "telecosim/hardware/can_channel.hpp"
 
+#include "can_frame_conversion.hpp"
+
 #include <fcntl.h>
 #include <linux/can.h>
 #include <linux/can/error.h>
@@ -86,11 +88,7 @@ CanChannel::~CanChannel() {
 }
 
 bool CanChannel::write(const CanMessage& message) {
-  can_frame frame{};
-  frame.can_id =
-      message.extended ? (message.id & CAN_EFF_MASK) | CAN_EFF_FLAG : message.id & CAN_SFF_MASK;
-  frame.can_dlc = message.length;
-  std::memcpy(frame.data, message.data.data(), 8);
+  const can_frame frame = to_can_frame(message);
   const ssize_t n = send(fd_, &frame, sizeof frame, MSG_NOSIGNAL);
   if (n == static_cast<ssize_t>(sizeof frame)) return true;
   if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK || errno == ENOBUFS)) return false;
@@ -111,10 +109,7 @@ std::optional<ReceivedFrame> CanChannel::read() {
   ReceivedFrame r;
   r.received_at = std::chrono::steady_clock::now();
   r.error_frame = (frame.can_id & CAN_ERR_FLAG) != 0;
-  r.message.extended = (frame.can_id & CAN_EFF_FLAG) != 0;
-  r.message.id = frame.can_id & (r.message.extended ? CAN_EFF_MASK : CAN_SFF_MASK);
-  r.message.length = frame.can_dlc;
-  std::memcpy(r.message.data.data(), frame.data, 8);
+  r.message = from_can_frame(frame);
   return r;
 }
 

@@ -1,6 +1,8 @@
 #include "telecosim/hardware/virtual_bus.hpp"
 
+#include <arpa/inet.h>
 #include <linux/can.h>
+#include <netinet/in.h>
 #include <poll.h>
 #include <sys/socket.h>
 #include <sys/un.h>
@@ -10,6 +12,7 @@
 #include <cerrno>
 #include <cstring>
 
+#include "can_frame_conversion.hpp"
 #include "telecosim/hardware/can_channel.hpp"
 
 namespace telecosim::hardware {
@@ -59,6 +62,8 @@ VirtualBus::VirtualBus(std::filesystem::path path, FaultInjection faults)
 
 VirtualBus::~VirtualBus() {
   for (int fd : clients_) close(fd);
+  for (const TcpClient& c : tcp_clients_) close(c.fd);
+  if (tcp_listener_ >= 0) close(tcp_listener_);
   if (listener_ >= 0) close(listener_);
   std::error_code ec;
   std::filesystem::remove(path_, ec);
@@ -68,41 +73,102 @@ void VirtualBus::run(const std::atomic<bool>& stop, int poll_ms) {
   while (!stop.load()) serve_once(poll_ms);
 }
 
+void VirtualBus::serve_socketcand(std::uint16_t port) {
+  tcp_listener_ = socket(AF_INET, SOCK_STREAM, 0);
+  if (tcp_listener_ < 0) throw CanError("socket(AF_INET): " + std::string(std::strerror(errno)));
+  const int yes = 1;
+  setsockopt(tcp_listener_, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  a.sin_port = htons(port);
+  socklen_t size = sizeof a;
+  if (bind(tcp_listener_, reinterpret_cast<const sockaddr*>(&a), sizeof a) < 0 ||
+      listen(tcp_listener_, 8) < 0 ||
+      getsockname(tcp_listener_, reinterpret_cast<sockaddr*>(&a), &size) < 0) {
+    const std::string why = std::strerror(errno);
+    close(tcp_listener_);
+    tcp_listener_ = -1;
+    throw CanError("cannot serve socketcand on 127.0.0.1:" + std::to_string(port) + ": " + why);
+  }
+  tcp_port_ = ntohs(a.sin_port);
+}
+
+void VirtualBus::relay(CanMessage m, int from_fd) {
+  std::uniform_real_distribution<double> chance(0.0, 1.0);
+  if (chance(rng_) < faults_.drop_probability) {
+    ++dropped_;
+    return;
+  }
+  if (chance(rng_) < faults_.corrupt_probability) {
+    m.data[rng_() % 8] ^= static_cast<std::uint8_t>(1u << (rng_() % 8));
+    ++corrupted_;
+  }
+  const can_frame frame = to_can_frame(m);
+  for (int other : clients_) {
+    if (other != from_fd) send(other, &frame, sizeof frame, MSG_DONTWAIT | MSG_NOSIGNAL);
+  }
+  const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  for (TcpClient& c : tcp_clients_) {
+    if (c.fd == from_fd) continue;
+    const std::string text = c.session.frame(m, t);
+    if (!text.empty()) send(c.fd, text.data(), text.size(), MSG_DONTWAIT | MSG_NOSIGNAL);
+  }
+  ++relayed_;
+}
+
+void VirtualBus::serve_tcp_client(TcpClient& client, std::vector<int>& gone) {
+  char buffer[1024];
+  const ssize_t n = recv(client.fd, buffer, sizeof buffer, MSG_DONTWAIT);
+  if (n <= 0) {
+    if (n == 0 || (errno != EAGAIN && errno != EWOULDBLOCK)) gone.push_back(client.fd);
+    return;
+  }
+  SocketcandSession::Output out = client.session.receive(std::string_view(buffer, n));
+  if (!out.reply.empty()) send(client.fd, out.reply.data(), out.reply.size(), MSG_NOSIGNAL);
+  for (const CanMessage& m : out.frames) relay(m, client.fd);
+}
+
 void VirtualBus::serve_once(int timeout_ms) {
-  std::vector<pollfd> fds{{listener_, POLLIN, 0}};
+  std::vector<pollfd> fds{{listener_, POLLIN, 0}, {tcp_listener_, POLLIN, 0}};
   for (int fd : clients_) fds.push_back({fd, POLLIN, 0});
+  for (const TcpClient& c : tcp_clients_) fds.push_back({c.fd, POLLIN, 0});
   if (poll(fds.data(), fds.size(), timeout_ms) <= 0) return;
   if ((fds[0].revents & POLLIN) != 0) {
     const int client = accept(listener_, nullptr, nullptr);
     if (client >= 0) clients_.push_back(client);
   }
-  std::uniform_real_distribution<double> chance(0.0, 1.0);
+  if (tcp_listener_ >= 0 && (fds[1].revents & POLLIN) != 0) {
+    const int client = accept(tcp_listener_, nullptr, nullptr);
+    if (client >= 0) {
+      const std::string hi = SocketcandSession::greeting();
+      send(client, hi.data(), hi.size(), MSG_NOSIGNAL);
+      tcp_clients_.push_back({client, {}});
+    }
+  }
   std::vector<int> gone;
-  for (std::size_t i = 1; i < fds.size(); ++i) {
+  const std::size_t unix_count = clients_.size();
+  for (std::size_t i = 2; i < fds.size(); ++i) {
     if ((fds[i].revents & (POLLIN | POLLHUP | POLLERR)) == 0) continue;
+    if (i - 2 >= unix_count) {
+      for (TcpClient& c : tcp_clients_) {
+        if (c.fd == fds[i].fd) serve_tcp_client(c, gone);
+      }
+      continue;
+    }
     can_frame frame{};
     const ssize_t n = recv(fds[i].fd, &frame, sizeof frame, MSG_DONTWAIT);
     if (n <= 0) {
       if (n == 0 || (errno != EAGAIN && errno != EWOULDBLOCK)) gone.push_back(fds[i].fd);
       continue;
     }
-    if (n != static_cast<ssize_t>(sizeof frame)) continue;  // not a frame: not relayed
-    if (chance(rng_) < faults_.drop_probability) {
-      ++dropped_;
-      continue;
-    }
-    if (chance(rng_) < faults_.corrupt_probability) {
-      frame.data[rng_() % 8] ^= static_cast<std::uint8_t>(1u << (rng_() % 8));
-      ++corrupted_;
-    }
-    for (int other : clients_) {
-      if (other != fds[i].fd) send(other, &frame, sizeof frame, MSG_DONTWAIT | MSG_NOSIGNAL);
-    }
-    ++relayed_;
+    if (n != static_cast<ssize_t>(sizeof frame) || frame.can_dlc > 8) continue;  // not a frame
+    relay(from_can_frame(frame), fds[i].fd);
   }
   for (int fd : gone) {
     close(fd);
     clients_.erase(std::remove(clients_.begin(), clients_.end(), fd), clients_.end());
+    std::erase_if(tcp_clients_, [fd](const TcpClient& c) { return c.fd == fd; });
   }
 }
 

@@ -318,6 +318,9 @@ int main(int argc, char** argv) {
   vbus_cmd->add_option("--corrupt", vbus_faults.corrupt_probability,
                        "probability one bit of a frame is flipped");
   vbus_cmd->add_option("--seed", vbus_faults.seed, "seed of the fault injection");
+  int vbus_socketcand_port = -1;
+  vbus_cmd->add_option("--socketcand", vbus_socketcand_port,
+                       "also serve socketcand raw mode on 127.0.0.1:PORT (0 = any free port)");
 
   std::string ecu_bus;
   std::string ecu_urdf = TELECOSIM_PLANT_RESOURCES "/telehandler.urdf";
@@ -350,6 +353,14 @@ int main(int argc, char** argv) {
     if (*validate_cmd) return run_config(validate_path, {}, {}, "", {}, true);
     if (*vbus_cmd) {
       telecosim::hardware::VirtualBus bus(vbus_path, vbus_faults);
+      if (vbus_socketcand_port >= 0) {
+        if (vbus_socketcand_port > 65535)
+          throw std::invalid_argument("--socketcand " + std::to_string(vbus_socketcand_port) +
+                                      ": not a TCP port");
+        bus.serve_socketcand(static_cast<std::uint16_t>(vbus_socketcand_port));
+        std::fprintf(stderr, "socketcand raw mode on 127.0.0.1:%u (bus name: any)\n",
+                     bus.socketcand_port());
+      }
       std::signal(SIGINT, on_signal);
       std::signal(SIGTERM, on_signal);
       std::fprintf(stderr, "virtual CAN bus on %s (Ctrl-C to stop)\n", vbus_path.c_str());

@@ -18,6 +18,7 @@
 
 #include "../master/master_test_util.hpp"
 #include "telecosim/hardware/can_channel.hpp"
+#include "telecosim/hardware/gateway_client.hpp"
 #include "telecosim/hardware/telehandler_protocol.hpp"
 #include "telecosim/master/csv_table.hpp"
 
@@ -215,6 +216,65 @@ TEST(HardwareInTheLoop, CorruptedFramesLatchAFault) {
 
 TEST(HardwareInTheLoop, DroppedFramesLatchAFault) {
   expect_fault_stop({"--drop", "0.5", "--seed", "3"});
+}
+
+TEST(Socketcand, PythonCanSeesTheCommandFramesAndItsFramesReachTheHost) {
+  TempDir dir;
+  const std::string bus = (dir.path() / "bus.sock").string();
+  const std::string port = std::to_string(20000 + ::getpid() % 20000);
+  Process vbus({TELECOSIM_EXECUTABLE, "vbus", bus, "--socketcand", port});
+  wait_for(bus);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the TCP listener
+  CanChannel host = CanChannel::connect_unix(bus);
+  const std::string decoded = (dir.path() / "decoded.txt").string();
+  const std::string log = (dir.path() / "peer.log").string();
+  Process peer({"/usr/bin/python3", TELECOSIM_SOCKETCAND_PEER, port, "6", decoded}, log);
+
+  // The component's codec sends command cycles; its gateway client listens.
+  GatewayClient client{GatewayClientConfig{}};
+  Command c;
+  c.drive = {10, -20, 30, -40, 50, 0, 127};
+  c.enable = true;
+  std::vector<Command> sent;
+  bool got_status = false;
+  for (int cycle = 0; cycle < 300 && !got_status; ++cycle) {
+    c.counter = static_cast<std::uint8_t>(cycle & 0x0F);
+    for (const CanMessage& m : encode_command(c, {})) ASSERT_TRUE(host.write(m));
+    sent.push_back(c);
+    if (host.wait_readable(std::chrono::milliseconds(20))) {
+      while (std::optional<ReceivedFrame> f = host.read()) {
+        client.receive(f->message);
+        got_status = client.status().state == MachineState::kEnabled;
+      }
+    }
+  }
+  EXPECT_EQ(peer.wait(), 0) << std::ifstream(log).rdbuf();
+  // The injected status, decoded by our client: every field as python wrote it.
+  ASSERT_TRUE(got_status);
+  EXPECT_EQ(client.status().fault_code, 7);
+  EXPECT_EQ(client.status().echoed_counter, 9);
+  EXPECT_EQ(client.status().saturated_mask, 0x05);
+  EXPECT_EQ(client.status().stalled_mask, 0x02);
+  EXPECT_EQ(client.rejected_frames(), 0);
+
+  // What python decoded (per docs/can-protocol.md, its own CRC) is what we
+  // sent: frame 0 of each cycle carries the first six axes.
+  std::ifstream in(decoded);
+  int counter = 0, enable = 0, stop = 0, index = 0, lines = 0;
+  while (in >> counter >> enable >> stop >> index) {
+    std::array<int, 6> d{};
+    for (int& v : d) in >> v;
+    ++lines;
+    EXPECT_EQ(enable, 1);
+    EXPECT_EQ(stop, 0);
+    if (index == 0) {
+      for (std::size_t a = 0; a < 6; ++a) EXPECT_EQ(d[a], c.drive[a]) << a;
+    } else {
+      EXPECT_EQ(index, 1);
+      EXPECT_EQ(d[0], 127);  // winch
+    }
+  }
+  EXPECT_EQ(lines, 6);
 }
 
 }  // namespace

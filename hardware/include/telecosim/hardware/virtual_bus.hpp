@@ -7,10 +7,13 @@
 /// a bus on a kernel without CAN. Clients are CanChannel::connect_unix().
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <random>
 #include <vector>
+
+#include "telecosim/hardware/socketcand.hpp"
 
 namespace telecosim::hardware {
 
@@ -29,6 +32,12 @@ class VirtualBus {
   VirtualBus& operator=(const VirtualBus&) = delete;
   ~VirtualBus();
 
+  /// Also serve socketcand's raw mode on 127.0.0.1:`port` (0 = any free
+  /// port), so that CAN tools can watch and inject frames.
+  /// @throws CanError naming the port.
+  void serve_socketcand(std::uint16_t port);
+  [[nodiscard]] std::uint16_t socketcand_port() const { return tcp_port_; }
+
   /// Serve until `stop` is set (checked every `poll_ms`).
   void run(const std::atomic<bool>& stop, int poll_ms = 50);
   /// Accept and relay what is pending, waiting at most `timeout_ms`.
@@ -45,6 +54,17 @@ class VirtualBus {
   std::mt19937 rng_;
   int listener_ = -1;
   std::vector<int> clients_;
+  struct TcpClient {
+    int fd;
+    SocketcandSession session;
+  };
+  int tcp_listener_ = -1;
+  std::uint16_t tcp_port_ = 0;
+  std::vector<TcpClient> tcp_clients_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+
+  void relay(CanMessage m, int from_fd);
+  void serve_tcp_client(TcpClient& client, std::vector<int>& gone);
   long relayed_ = 0;
   long dropped_ = 0;
   long corrupted_ = 0;
