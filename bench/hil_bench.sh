@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Real-time factor of the hardware-in-the-loop lockstep run (telecosim vbus +
+# telecosim ecu + telehandler_can.fmu) next to the same step scenario on
+# telehandler_twin.fmu directly. Usage: bench/hil_bench.sh [build-dir] [runs]
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${1:-$root/build/default}
+runs=${2:-3}
+cli=$build/master/telecosim
+work=$(mktemp -d)
+trap 'kill $(jobs -p) 2>/dev/null || true; rm -rf "$work"' EXIT
+bus=/tmp/telecosim-vbus.sock  # the bus examples/step_response_hil.yaml names
+
+wall() {  # prints the run's wall time in seconds
+  "$cli" run "$1" --output "$work/out.csv" 2>&1 | sed -n 's/.* in \([0-9.]*\) s wall.*/\1/p'
+}
+"$cli" vbus "$bus" 2>/dev/null &
+sleep 0.3
+for ((i = 1; i <= runs; ++i)); do
+  direct=$(wall "$root/examples/step_response.yaml")
+  "$cli" ecu --bus "unix:$bus" 2>/dev/null &
+  ecu=$!
+  sleep 0.5
+  hil=$(wall "$root/examples/step_response_hil.yaml")
+  kill $ecu
+  wait $ecu 2>/dev/null || true
+  awk -v d="$direct" -v h="$hil" 'BEGIN {
+    printf "12 s step scenario: direct twin %.3f s wall (%.0fx real time), HIL lockstep %.3f s (%.0fx)\n",
+           d, 12 / d, h, 12 / h }'
+done
