@@ -13,7 +13,8 @@ add_library(telecosim_hardware STATIC
   src/gateway_client.cpp
   src/telehandler_host.cpp
   src/virtual_bus.cpp
-  src/socketcand.cpp)
+  src/socketcand.cpp
+  src/socketcand_channel.cpp)
 add_library(telecosim::hardware ALIAS telecosim_hardware)
 target_include_directories(telecosim_hardware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(telecosim_hardware PUBLIC telecosim_hardware_drive)

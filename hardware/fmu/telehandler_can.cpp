@@ -52,14 +52,16 @@ constexpr fmi2ValueReference kFaultCode = kFirstOwnInteger, kRejected = kFirstOw
 constexpr fmi2ValueReference kBus = kFirstOwnString;
 constexpr std::uint32_t kSyncId = 0x080;
 
-/// The bus named by the `bus` parameter: `unix:PATH` (telecosim vbus) or a
-/// SocketCAN interface name.
+/// The bus named by the `bus` parameter: a SocketCAN interface name,
+/// `unix:PATH` (telecosim vbus) or `socketcand://HOST:PORT/BUS`.
 hw::CanChannel open_bus(const std::string& bus) {
   if (bus.empty()) throw std::invalid_argument("parameter 'bus' is empty (can0 or unix:PATH)");
   if (bus.rfind("unix:", 0) == 0) return hw::CanChannel::connect_unix(bus.substr(5));
+  if (bus.rfind("socketcand://", 0) == 0) return hw::CanChannel::connect_socketcand(bus);
   if (bus.find("://") != std::string::npos) {
     throw std::invalid_argument("parameter 'bus' = '" + bus +
-                                "': unsupported scheme (use can0 or unix:PATH)");
+                                "': unsupported scheme (can0, unix:PATH or "
+                                "socketcand://HOST:PORT/BUS)");
   }
   return hw::CanChannel::open_socketcan(bus);
 }
@@ -292,8 +294,9 @@ std::vector<Variable> variables() {
                   "gateway frames rejected (CRC, counter, value, length)"));
   v.push_back(real_output("feedback_age_s", kFeedbackAge, "s",
                           "time since the last complete gateway feedback"));
-  v.push_back(
-      string_parameter("bus", kBus, "can0", "can0 (SocketCAN) or unix:PATH (telecosim vbus)"));
+  v.push_back(string_parameter(
+      "bus", kBus, "can0",
+      "can0 (SocketCAN), unix:PATH (telecosim vbus) or socketcand://HOST:PORT/BUS"));
   v.push_back(own("lockstep", kLockstep, VariableType::kBoolean, par, false, "",
                   "send a CANopen SYNC per cycle and wait for its answer (telecosim ecu)"));
   v.push_back(real_parameter("command_period_s", kCommandPeriod, 0.02, "s",

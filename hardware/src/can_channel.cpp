@@ -79,6 +79,7 @@ CanChannel& CanChannel::operator=(CanChannel&& other) noexcept {
   if (this != &other) {
     if (fd_ >= 0) close(fd_);
     fd_ = std::exchange(other.fd_, -1);
+    socketcand_ = std::move(other.socketcand_);
   }
   return *this;
 }
@@ -88,6 +89,7 @@ CanChannel::~CanChannel() {
 }
 
 bool CanChannel::write(const CanMessage& message) {
+  if (socketcand_) return write_socketcand(message);
   const can_frame frame = to_can_frame(message);
   const ssize_t n = send(fd_, &frame, sizeof frame, MSG_NOSIGNAL);
   if (n == static_cast<ssize_t>(sizeof frame)) return true;
@@ -96,6 +98,7 @@ bool CanChannel::write(const CanMessage& message) {
 }
 
 std::optional<ReceivedFrame> CanChannel::read() {
+  if (socketcand_) return read_socketcand();
   can_frame frame{};
   const ssize_t n = recv(fd_, &frame, sizeof frame, MSG_DONTWAIT);
   if (n < 0) {
@@ -114,6 +117,7 @@ std::optional<ReceivedFrame> CanChannel::read() {
 }
 
 bool CanChannel::wait_readable(std::chrono::milliseconds timeout) const {
+  if (socketcand_ && socketcand_queued()) return true;
   pollfd p{fd_, POLLIN, 0};
   const int ready = poll(&p, 1, static_cast<int>(timeout.count()));
   if (ready < 0 && errno != EINTR) throw CanError("poll on the CAN descriptor: " + errno_text());

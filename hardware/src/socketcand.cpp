@@ -27,39 +27,83 @@ bool parse_hex(std::string_view s, std::uint32_t& value) {
 
 }  // namespace
 
-SocketcandSession::Output SocketcandSession::receive(std::string_view bytes) {
-  Output out;
+std::vector<SocketcandStream::Element> SocketcandStream::feed(std::string_view bytes) {
+  std::vector<Element> out;
   pending_.append(bytes);
+  auto blank = [](std::string_view t) { return t.find_first_not_of(" \r\n\t") == t.npos; };
   while (true) {
     const std::size_t open = pending_.find('<');
     const std::size_t close = pending_.find('>');
     if (close != std::string::npos && (open == std::string::npos || close < open)) {
-      error("'>' without '<'", out);
+      out.push_back({"'>' without '<'", true});
       pending_.erase(0, close + 1);
       continue;
     }
     if (open == std::string::npos) {
-      if (pending_.find_first_not_of(" \r\n\t") != std::string::npos) {
-        error("text outside < >", out);
-      }
+      if (!blank(pending_)) out.push_back({"text outside < >", true});
       pending_.clear();
       break;
     }
     if (open > 0) {
-      if (pending_.substr(0, open).find_first_not_of(" \r\n\t") != std::string::npos)
-        error("text outside < >", out);
+      if (!blank(std::string_view(pending_).substr(0, open)))
+        out.push_back({"text outside < >", true});
       pending_.erase(0, open);
       continue;
     }
     if (close == std::string::npos) {
-      if (pending_.size() > kMaxCommand) {
-        error("command longer than " + std::to_string(kMaxCommand) + " characters", out);
+      if (pending_.size() > kMaxElement) {
+        out.push_back({"command longer than " + std::to_string(kMaxElement) + " characters", true});
         pending_.clear();
       }
       break;
     }
-    command(std::string_view(pending_).substr(1, close - 1), out);
+    out.push_back({pending_.substr(1, close - 1), false});
     pending_.erase(0, close + 1);
+  }
+  return out;
+}
+
+std::string socketcand_send(const CanMessage& m) {
+  char head[32];
+  std::snprintf(head, sizeof head, m.extended ? "< send %08X %u" : "< send %03X %u", m.id,
+                static_cast<unsigned>(m.length));
+  std::string s = head;
+  for (std::uint8_t k = 0; k < m.length && k < 8; ++k) {
+    char b[4];
+    std::snprintf(b, sizeof b, " %02X", m.data[k]);
+    s += b;
+  }
+  return s + " >";
+}
+
+std::optional<CanMessage> parse_socketcand_frame(std::string_view element) {
+  const std::vector<std::string_view> w = words(element);
+  if (w.size() < 3 || w.size() > 4 || w[0] != "frame") return std::nullopt;
+  std::uint32_t id = 0;
+  if (!parse_hex(w[1], id)) return std::nullopt;
+  CanMessage m;
+  m.extended = w[1].size() == 8 || id > 0x7FF;
+  if (id > (m.extended ? 0x1FFFFFFFu : 0x7FFu)) return std::nullopt;
+  m.id = id;
+  const std::string_view data = w.size() == 4 ? w[3] : std::string_view{};
+  if (data.size() % 2 != 0 || data.size() > 16) return std::nullopt;
+  m.length = static_cast<std::uint8_t>(data.size() / 2);
+  for (std::size_t k = 0; k < m.length; ++k) {
+    std::uint32_t byte = 0;
+    if (!parse_hex(data.substr(2 * k, 2), byte)) return std::nullopt;
+    m.data[k] = static_cast<std::uint8_t>(byte);
+  }
+  return m;
+}
+
+SocketcandSession::Output SocketcandSession::receive(std::string_view bytes) {
+  Output out;
+  for (const SocketcandStream::Element& e : stream_.feed(bytes)) {
+    if (e.malformed) {
+      error(e.text, out);
+    } else {
+      command(e.text, out);
+    }
   }
   return out;
 }

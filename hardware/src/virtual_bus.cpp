@@ -3,6 +3,7 @@
 #include <arpa/inet.h>
 #include <linux/can.h>
 #include <netinet/in.h>
+#include <netinet/tcp.h>
 #include <poll.h>
 #include <sys/socket.h>
 #include <sys/un.h>
@@ -141,6 +142,8 @@ void VirtualBus::serve_once(int timeout_ms) {
   if (tcp_listener_ >= 0 && (fds[1].revents & POLLIN) != 0) {
     const int client = accept(tcp_listener_, nullptr, nullptr);
     if (client >= 0) {
+      const int yes = 1;  // frames go out at once (no Nagle delay)
+      setsockopt(client, IPPROTO_TCP, TCP_NODELAY, &yes, sizeof yes);
       const std::string hi = SocketcandSession::greeting();
       send(client, hi.data(), hi.size(), MSG_NOSIGNAL);
       tcp_clients_.push_back({client, {}});

@@ -11,10 +11,11 @@ namespace telecosim::test {
 
 class TempDir {
  public:
-  TempDir() {
+  /// `suffix` tells apart several directories of one test.
+  explicit TempDir(const std::string& suffix = "") {
     path_ = std::filesystem::temp_directory_path() /
             ("telecosim-master-" + std::to_string(::getpid()) + "-" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+             ::testing::UnitTest::GetInstance()->current_test_info()->name() + suffix);
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }

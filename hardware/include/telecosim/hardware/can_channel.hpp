@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -43,8 +44,15 @@ class CanChannel {
   /// @throws CanError naming the path and how to start the bus.
   [[nodiscard]] static CanChannel connect_unix(const std::filesystem::path& path);
 
+  /// A remote bus through a socketcand server (its raw mode), as a laptop
+  /// reaches the machine's on-board computer; `telecosim vbus --socketcand`
+  /// serves one too. `url` is socketcand://HOST:PORT/BUS.
+  /// @throws CanError naming the url and what failed (connect, handshake).
+  [[nodiscard]] static CanChannel connect_socketcand(const std::string& url);
+
   explicit CanChannel(int fd);
-  CanChannel(CanChannel&& other) noexcept : fd_(std::exchange(other.fd_, -1)) {}
+  CanChannel(CanChannel&& other) noexcept
+      : fd_(std::exchange(other.fd_, -1)), socketcand_(std::move(other.socketcand_)) {}
   CanChannel& operator=(CanChannel&& other) noexcept;
   CanChannel(const CanChannel&) = delete;
   CanChannel& operator=(const CanChannel&) = delete;
@@ -62,7 +70,13 @@ class CanChannel {
 
  private:
   void make_non_blocking();
+  struct Socketcand;
+  [[nodiscard]] std::optional<ReceivedFrame> read_socketcand();
+  bool write_socketcand(const CanMessage& message);
+  [[nodiscard]] bool socketcand_queued() const;
+
   int fd_ = -1;
+  std::shared_ptr<Socketcand> socketcand_;  ///< set for a socketcand connection
 };
 
 }  // namespace telecosim::hardware

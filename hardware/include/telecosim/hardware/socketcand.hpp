@@ -16,6 +16,7 @@
 /// A malformed or unknown command gets `< error REASON >` and changes nothing.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -24,11 +25,28 @@
 
 namespace telecosim::hardware {
 
+/// Splits a socketcand byte stream into `< ... >` elements (either side).
+class SocketcandStream {
+ public:
+  static constexpr std::size_t kMaxElement = 128;
+  struct Element {
+    std::string text;  ///< between < and >, or the reason it is malformed
+    bool malformed = false;
+  };
+  /// Feed bytes as received (elements may arrive split or several at once).
+  [[nodiscard]] std::vector<Element> feed(std::string_view bytes);
+
+ private:
+  std::string pending_;
+};
+
+/// Client side: the command that sends `m`.
+[[nodiscard]] std::string socketcand_send(const CanMessage& m);
+/// Client side: a `frame ID SECONDS DATA` element (without < >) as a frame.
+[[nodiscard]] std::optional<CanMessage> parse_socketcand_frame(std::string_view element);
+
 class SocketcandSession {
  public:
-  /// The longest command accepted; longer input without `>` is an error.
-  static constexpr std::size_t kMaxCommand = 128;
-
   struct Output {
     std::string reply;               ///< to send to the client (may be empty)
     std::vector<CanMessage> frames;  ///< to put on the bus
@@ -46,7 +64,7 @@ class SocketcandSession {
   void command(std::string_view text, Output& out);
   void error(const std::string& reason, Output& out);
 
-  std::string pending_;
+  SocketcandStream stream_;
   bool open_ = false;
   bool raw_mode_ = false;
   long errors_ = 0;
