@@ -9,7 +9,7 @@ runs=${2:-3}
 cli=$build/master/telecosim
 work=$(mktemp -d)
 trap 'kill $(jobs -p) 2>/dev/null || true; rm -rf "$work"' EXIT
-bus=/tmp/telecosim-vbus.sock  # the bus examples/step_response_hil.yaml names
+bus=/tmp/telecosim-vbus.sock  # the bus examples/hil_step_response.yaml names
 
 wall() {  # prints the run's wall time in seconds
   "$cli" run "$1" --output "$work/out.csv" 2>&1 | sed -n 's/.* in \([0-9.]*\) s wall.*/\1/p'
@@ -21,7 +21,7 @@ for ((i = 1; i <= runs; ++i)); do
   "$cli" ecu --bus "unix:$bus" 2>/dev/null &
   ecu=$!
   sleep 0.5
-  hil=$(wall "$root/examples/step_response_hil.yaml")
+  hil=$(wall "$root/examples/hil_step_response.yaml")
   kill $ecu
   wait $ecu 2>/dev/null || true
   awk -v d="$direct" -v h="$hil" 'BEGIN {

@@ -1,10 +1,9 @@
 # The step response of step_response.yaml, hardware in the loop: the plant is
 # telehandler_can.fmu on a userspace CAN bus with the virtual ECU (the twin
-# behind the machine's CAN protocol) in lockstep. The one changed line is the
-# plant's fmu (plus its bus parameters). Start the bus and the ECU first:
-#   build/default/master/telecosim vbus /tmp/telecosim-vbus.sock &
-#   build/default/master/telecosim ecu --bus unix:/tmp/telecosim-vbus.sock &
-#   build/default/master/telecosim run examples/step_response_hil.yaml
+# behind the machine's CAN protocol) in lockstep. Against step_response.yaml
+# the one changed line is the plant's fmu (plus its bus parameters).
+# One command starts the bus and the ECU, runs this and stops them:
+#   scripts/run-hil.sh
 simulation:
   stop_time_s: 12
   step_size_s: 0.01
@@ -40,7 +39,7 @@ connections:
   - ctrl.cmd.* -> plant.cmd.*
   - plant.q.* -> ctrl.q.*
 record:
-  file: ../results/step_response_hil.csv
+  file: ../results/hil_step_response.csv
   variables: [ref.ref.*, plant.q.*, ctrl.cmd.*, ctrl.saturated.*, plant.comm_ok, plant.fault_code]
 metrics:
   - {name: slew, reference: ref.ref.slew, measured: plant.q.slew, command: ctrl.cmd.slew, saturated: ctrl.saturated.slew}
