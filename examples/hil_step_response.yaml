@@ -8,6 +8,9 @@ simulation:
   stop_time_s: 12
   step_size_s: 0.01
   order: [ref, plant, ctrl]
+comparison:
+  title: Step response
+  paper: {pid: 0.795, fopid_p: 0.573}
 components:
   ref:
     fmu: ../build/default/fmus/reference.fmu
@@ -40,7 +43,7 @@ connections:
   - plant.q.* -> ctrl.q.*
 record:
   file: ../results/hil_step_response.csv
-  variables: [ref.ref.*, plant.q.*, ctrl.cmd.*, ctrl.saturated.*, plant.comm_ok, plant.fault_code]
+  variables: [ref.ref.*, plant.q.*, ctrl.cmd.*, ctrl.saturated.*]
 metrics:
   - {name: slew, reference: ref.ref.slew, measured: plant.q.slew, command: ctrl.cmd.slew, saturated: ctrl.saturated.slew}
   - {name: luff, reference: ref.ref.luff, measured: plant.q.luff, command: ctrl.cmd.luff, saturated: ctrl.saturated.luff}

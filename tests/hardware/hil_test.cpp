@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -66,14 +67,18 @@ void wait_for(const std::filesystem::path& p) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
 }
 
-/// examples/step_response.yaml with this build's FMUs, absolute gains and a
-/// private results file; for the hardware loop, the one changed plant line.
-std::string scenario(const TempDir& dir, const std::string& name, const std::string& bus,
-                     double stop_time_s) {
-  std::ifstream in(std::string(TELECOSIM_EXAMPLES_DIR) + "/step_response.yaml");
+std::string example(const std::string& file) {
+  std::ifstream in(std::string(TELECOSIM_EXAMPLES_DIR) + "/" + file);
   std::stringstream text;
   text << in.rdbuf();
-  std::string s = text.str();
+  return text.str();
+}
+
+/// examples/step_response.yaml (or, on a bus, examples/hil_step_response.yaml)
+/// with this build's FMUs, absolute gains and a private results file.
+std::string scenario(const TempDir& dir, const std::string& name, const std::string& bus,
+                     double stop_time_s) {
+  std::string s = example(bus.empty() ? "step_response.yaml" : "hil_step_response.yaml");
   auto replace = [&](const std::string& from, const std::string& to) {
     const std::size_t at = s.find(from);
     ASSERT_NE(at, std::string::npos) << from;
@@ -84,15 +89,43 @@ std::string scenario(const TempDir& dir, const std::string& name, const std::str
     s.replace(at, 21, fmus);
   replace("gains_file: gains/table1.yaml",
           "gains_file: " + std::string(TELECOSIM_EXAMPLES_DIR) + "/gains/table1.yaml");
-  replace("../results/step_response.csv", (dir.path() / (name + ".csv")).string());
+  replace(bus.empty() ? "../results/step_response.csv" : "../results/hil_step_response.csv",
+          (dir.path() / (name + ".csv")).string());
   replace("stop_time_s: 12", "stop_time_s: " + std::to_string(stop_time_s));
   replace("variables: [", "variables: [plant.fault, ");
   if (!bus.empty()) {
-    replace("telehandler_twin.fmu", "telehandler_can.fmu\n    parameters: {bus: \"" + bus +
-                                        "\", lockstep: true, command_period_s: 0.01, "
-                                        "response_timeout_s: 0.05}");
+    replace("\"unix:/tmp/telecosim-vbus.sock\"", "\"" + bus + "\"");
+    replace("command_period_s: 0.01}", "command_period_s: 0.01, response_timeout_s: 0.05}");
   }
   return dir.write(name + ".yaml", s).string();
+}
+
+TEST(HardwareInTheLoop, TheExampleSwapsOnlyThePlant) {
+  // Non-comment lines of the two examples that differ.
+  auto lines = [](const std::string& text) {
+    std::vector<std::string> out;
+    std::stringstream in(text);
+    for (std::string line; std::getline(in, line);) {
+      if (line.find_first_not_of(' ') != std::string::npos &&
+          line[line.find_first_not_of(' ')] != '#')
+        out.push_back(line);
+    }
+    return out;
+  };
+  const auto twin = lines(example("step_response.yaml"));
+  const auto hil = lines(example("hil_step_response.yaml"));
+  std::vector<std::string> only_twin, only_hil;
+  for (const auto& l : twin)
+    if (std::find(hil.begin(), hil.end(), l) == hil.end()) only_twin.push_back(l);
+  for (const auto& l : hil)
+    if (std::find(twin.begin(), twin.end(), l) == twin.end()) only_hil.push_back(l);
+  EXPECT_EQ(only_twin,
+            (std::vector<std::string>{"    fmu: ../build/default/fmus/telehandler_twin.fmu",
+                                      "  file: ../results/step_response.csv"}));
+  ASSERT_EQ(only_hil.size(), 3u);
+  EXPECT_EQ(only_hil[0], "    fmu: ../build/default/fmus/telehandler_can.fmu");
+  EXPECT_EQ(only_hil[1].rfind("    parameters: {bus: ", 0), 0u);
+  EXPECT_EQ(only_hil[2], "  file: ../results/hil_step_response.csv");
 }
 
 std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
