@@ -1,7 +1,8 @@
 # The step response of step_response.yaml, hardware in the loop: the plant is
 # telehandler_can.fmu on a userspace CAN bus with the virtual ECU (the twin
 # behind the machine's CAN protocol) in lockstep. Against step_response.yaml
-# the one changed line is the plant's fmu (plus its bus parameters).
+# the changed lines are the plant's fmu, its bus parameters and the results
+# file (tests/hardware/hil_test.cpp checks that nothing else differs).
 # One command starts the bus and the ECU, runs this and stops them:
 #   scripts/run-hil.sh
 simulation:
