@@ -135,7 +135,13 @@ class TelehandlerCan final : public Slave {
     return StepResult::ok();
   }
 
-  void DoTerminate() override { go_neutral(); }
+  void DoTerminate() override {
+    go_neutral();
+    if (late_answers_ > 0) {
+      log(fmi2OK, "logStatusWarning",
+          std::to_string(late_answers_) + " lockstep answers came after response_timeout_s");
+    }
+  }
 
   void DoReset() override {
     go_neutral();
@@ -180,15 +186,22 @@ class TelehandlerCan final : public Slave {
   }
 
   /// Lockstep: the ECU's answer to a SYNC ends with the winch encoder's
-  /// heartbeat, followed by its position when it is operational.
+  /// heartbeat, followed by its position when it is operational. It is this
+  /// cycle's answer when its status echoes the counter just sent; an older
+  /// one (late past a timeout) is taken in and waited past.
   void note(const hw::CanMessage& m) {
     const std::uint8_t winch = hw::winch_encoder_config().node_id;
+    bool complete = false;
     if (!m.extended && m.id == 0x700u + winch && m.length >= 1) {
       awaiting_winch_position_ = m.data[0] == 0x05;
-      answered_ = !awaiting_winch_position_;
+      complete = !awaiting_winch_position_;
     } else if (!m.extended && m.id == 0x180u + winch && awaiting_winch_position_) {
       awaiting_winch_position_ = false;
-      answered_ = true;
+      complete = true;
+    }
+    if (complete) {
+      answered_ = host_->gateway().status().echoed_counter == host_->gateway().sent_counter();
+      if (!answered_) ++late_answers_;
     }
   }
 
@@ -262,6 +275,7 @@ class TelehandlerCan final : public Slave {
   std::uint32_t period_us_ = 20'000;
   std::array<double, 7> previous_{};
   bool answered_ = false;
+  long late_answers_ = 0;
   bool awaiting_winch_position_ = false;
 };
 

@@ -61,6 +61,8 @@ class GatewayClient {
   [[nodiscard]] std::optional<double> position(std::size_t axis) const { return positions_[axis]; }
   [[nodiscard]] std::uint32_t feedback_age_us() const { return feedback_age_us_; }
   [[nodiscard]] long rejected_frames() const { return rejected_; }
+  /// The rolling counter of the last command frames (0..15).
+  [[nodiscard]] std::uint8_t sent_counter() const { return sent_.counter; }
   /// The drive vector as sent in the last command frames.
   [[nodiscard]] const std::array<std::int8_t, kAxisCount>& sent_drive() const {
     return sent_.drive;
