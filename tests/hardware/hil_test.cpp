@@ -19,6 +19,7 @@
 #include <thread>
 
 #include "../master/master_test_util.hpp"
+#include "telecosim/fmu_import/model_description.hpp"
 #include "telecosim/hardware/can_channel.hpp"
 #include "telecosim/hardware/gateway_client.hpp"
 #include "telecosim/hardware/telehandler_protocol.hpp"
@@ -98,6 +99,36 @@ std::string scenario(const TempDir& dir, const std::string& name, const std::str
     replace("command_period_s: 0.01}", "command_period_s: 0.01, response_timeout_s: 0.05}");
   }
   return dir.write(name + ".yaml", s).string();
+}
+
+TEST(TelehandlerCanFmu, HasEveryVariableOfTheTwinUnchanged) {
+  using fmu_import::read_model_description;
+  const auto twin =
+      read_model_description(std::string(TELECOSIM_TELEHANDLER_TWIN_DIR) + "/modelDescription.xml");
+  const auto can =
+      read_model_description(std::string(TELECOSIM_TELEHANDLER_CAN_DIR) + "/modelDescription.xml");
+  // Every twin variable but its model files and enable_* switches.
+  int checked = 0;
+  for (const auto& v : twin.variables) {
+    if (v.name.rfind("enable_", 0) == 0 || v.name.find("_file") != std::string::npos) continue;
+    const auto* c = can.find(v.name);
+    ASSERT_NE(c, nullptr) << v.name;
+    EXPECT_EQ(c->value_reference, v.value_reference) << v.name;
+    EXPECT_EQ(c->type, v.type) << v.name;
+    EXPECT_EQ(c->causality, v.causality) << v.name;
+    EXPECT_EQ(c->variability, v.variability) << v.name;
+    EXPECT_EQ(c->unit, v.unit) << v.name;
+    EXPECT_EQ(c->min, v.min) << v.name;
+    EXPECT_EQ(c->max, v.max) << v.name;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 7 * 7 + 9 + 3);  // per axis 7, joints 9, payload fault ready
+  for (const char* own : {"comm_ok", "fault_code", "feedback_age_s", "bus", "lockstep"})
+    EXPECT_NE(can.find(own), nullptr) << own;
+  // A machine cannot roll back.
+  EXPECT_FALSE(can.co_simulation.can_get_and_set_fmu_state);
+  EXPECT_FALSE(can.co_simulation.can_serialize_fmu_state);
+  EXPECT_TRUE(twin.co_simulation.can_get_and_set_fmu_state);
 }
 
 TEST(HardwareInTheLoop, TheExampleSwapsOnlyThePlant) {
