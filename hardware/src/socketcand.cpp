@@ -25,6 +25,18 @@ bool parse_hex(std::string_view s, std::uint32_t& value) {
   return ec == std::errc() && end == s.data() + s.size();
 }
 
+/// The frame's data bytes as two hex digits each, each preceded by `separator`.
+std::string data_hex(const CanMessage& m, const char* separator) {
+  static constexpr char kDigits[] = "0123456789ABCDEF";
+  std::string s;
+  for (std::uint8_t k = 0; k < m.length && k < 8; ++k) {
+    s += separator;
+    s += kDigits[m.data[k] >> 4];
+    s += kDigits[m.data[k] & 0x0F];
+  }
+  return s;
+}
+
 }  // namespace
 
 std::vector<SocketcandStream::Element> SocketcandStream::feed(std::string_view bytes) {
@@ -67,13 +79,7 @@ std::string socketcand_send(const CanMessage& m) {
   char head[32];
   std::snprintf(head, sizeof head, m.extended ? "< send %08X %u" : "< send %03X %u", m.id,
                 static_cast<unsigned>(m.length));
-  std::string s = head;
-  for (std::uint8_t k = 0; k < m.length && k < 8; ++k) {
-    char b[4];
-    std::snprintf(b, sizeof b, " %02X", m.data[k]);
-    s += b;
-  }
-  return s + " >";
+  return head + data_hex(m, " ") + " >";
 }
 
 std::optional<CanMessage> parse_socketcand_frame(std::string_view element) {
@@ -161,13 +167,7 @@ std::string SocketcandSession::frame(const CanMessage& m, double timestamp_s) co
   std::snprintf(head, sizeof head,
                 m.extended ? "< frame %08X %lld.%06lld " : "< frame %03X %lld.%06lld ", m.id,
                 seconds, micros);
-  std::string s = head;
-  for (std::uint8_t k = 0; k < m.length && k < 8; ++k) {
-    char b[3];
-    std::snprintf(b, sizeof b, "%02X", m.data[k]);
-    s += b;
-  }
-  return s + " >";
+  return head + data_hex(m, "") + " >";
 }
 
 }  // namespace telecosim::hardware
