@@ -86,13 +86,24 @@ class TelehandlerCan final : public Slave {
     config.gateway.feedback_timeout_us =
         static_cast<std::uint32_t>(std::lround(real(kFeedbackTimeout) * 1e6));
     config.gateway.bad_frames_to_fault = integer(kBadFramesToFault);
+    if (config.gateway.bad_frames_to_fault < 1) {
+      throw std::invalid_argument(
+          "bad_frames_to_fault = " + std::to_string(config.gateway.bad_frames_to_fault) +
+          " must be at least 1");
+    }
     config.gateway.max_command_rate_per_s = real(kMaxRate);
     channel_.emplace(open_bus(string(kBus)));
     host_ = std::make_unique<hw::TelehandlerHost>(config);
 
-    // Bring-up: feedback from the gateway and both encoders, no motion.
+    // Bring-up: feedback from the gateway and both encoders, a position for
+    // every axis, no motion.
     const auto deadline = Clock::now() + seconds(real(kStartupTimeout));
-    while (!host_->comm_ok()) {
+    auto all_positions = [&] {
+      for (std::size_t a = 0; a < kAxes.size(); ++a)
+        if (!host_->position(a)) return false;
+      return true;
+    };
+    while (!host_->comm_ok() || !all_positions()) {
       if (Clock::now() > deadline) {
         throw std::runtime_error("no feedback on bus '" + string(kBus) + "' within " +
                                  std::to_string(real(kStartupTimeout)) +
