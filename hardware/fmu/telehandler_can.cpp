@@ -92,7 +92,11 @@ class TelehandlerCan final : public Slave {
           " must be at least 1");
     }
     config.gateway.max_command_rate_per_s = real(kMaxRate);
-    channel_.emplace(open_bus(string(kBus)));
+    try {
+      channel_.emplace(open_bus(string(kBus)));
+    } catch (const std::exception& e) {
+      throw std::runtime_error("parameter 'bus' = '" + string(kBus) + "': " + e.what());
+    }
     host_ = std::make_unique<hw::TelehandlerHost>(config);
 
     // Bring-up: feedback from the gateway and both encoders, a position for

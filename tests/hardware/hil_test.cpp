@@ -19,6 +19,8 @@
 #include <thread>
 
 #include "../master/master_test_util.hpp"
+#include "telecosim/fmu_import/error.hpp"
+#include "telecosim/fmu_import/instance.hpp"
 #include "telecosim/fmu_import/model_description.hpp"
 #include "telecosim/hardware/can_channel.hpp"
 #include "telecosim/hardware/gateway_client.hpp"
@@ -129,6 +131,41 @@ TEST(TelehandlerCanFmu, HasEveryVariableOfTheTwinUnchanged) {
   EXPECT_FALSE(can.co_simulation.can_get_and_set_fmu_state);
   EXPECT_FALSE(can.co_simulation.can_serialize_fmu_state);
   EXPECT_TRUE(twin.co_simulation.can_get_and_set_fmu_state);
+}
+
+TEST(TelehandlerCanFmu, BadBusesGetANamedErrorAtInitialisation) {
+  using fmu_import::FmiCallError;
+  using fmu_import::Instance;
+  const auto fmu = fmu_import::Fmu::load(TELECOSIM_TELEHANDLER_CAN_FMU);
+  EXPECT_TRUE(check_model_description(fmu->description()).empty());
+  TempDir dir;
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"", "parameter 'bus' is empty"},
+      {"ftp://x", "unsupported scheme"},
+      {"unix:" + (dir.path() / "none.sock").string(), "cannot reach the virtual CAN bus at"},
+      {"socketcand://localhost", "is not socketcand://HOST:PORT/BUS"},
+      {"can0", "can0"},  // no AF_CAN here; on a CAN kernel: no such interface
+  };
+  for (const auto& [bus, expected] : cases) {
+    Instance i(fmu, "can");
+    i.set_string(i.value_reference("bus", fmi2::VariableType::kString), bus);
+    i.setup_experiment(0.0);
+    i.enter_initialization_mode();
+    EXPECT_THROW(i.exit_initialization_mode(), FmiCallError) << bus;
+    EXPECT_NE(i.last_problem().find(expected), std::string::npos)
+        << bus << ": " << i.last_problem();
+  }
+  // And a silent bus: no feedback within startup_timeout_s, fault code named.
+  const std::string path = (dir.path() / "quiet.sock").string();
+  Process vbus({TELECOSIM_EXECUTABLE, "vbus", path});
+  wait_for(path);
+  Instance i(fmu, "can");
+  i.set_string(i.value_reference("bus", fmi2::VariableType::kString), "unix:" + path);
+  i.set_real("startup_timeout_s", 0.2);
+  i.setup_experiment(0.0);
+  i.enter_initialization_mode();
+  EXPECT_THROW(i.exit_initialization_mode(), FmiCallError);
+  EXPECT_NE(i.last_problem().find("no feedback on bus"), std::string::npos) << i.last_problem();
 }
 
 TEST(HardwareInTheLoop, TheExampleSwapsOnlyThePlant) {
