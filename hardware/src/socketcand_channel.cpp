@@ -23,9 +23,10 @@ struct CanChannel::Socketcand {
 
 namespace {
 
-/// Read elements until one arrives or `timeout_ms` passes.
-std::string expect_element(int fd, SocketcandStream& stream, const std::string& url,
-                           const std::string& what) {
+/// Read until an element arrives (2 s at most); frames that came in the
+/// same read after it are queued, not lost.
+std::string expect_element(int fd, SocketcandStream& stream, std::deque<CanMessage>& frames,
+                           const std::string& url, const std::string& what) {
   char buffer[256];
   while (true) {
     pollfd p{fd, POLLIN, 0};
@@ -33,11 +34,15 @@ std::string expect_element(int fd, SocketcandStream& stream, const std::string& 
     const ssize_t n = recv(fd, buffer, sizeof buffer, 0);
     if (n <= 0)
       throw CanError(url + ": the server closed the connection (waiting for " + what + ")");
-    for (const auto& e : stream.feed(std::string_view(buffer, static_cast<std::size_t>(n)))) {
-      if (e.malformed || e.text.find("error") != std::string::npos)
-        throw CanError(url + ": server answered '" + e.text + "' instead of " + what);
-      return e.text;
+    const auto elements = stream.feed(std::string_view(buffer, static_cast<std::size_t>(n)));
+    if (elements.empty()) continue;
+    const auto& first = elements.front();
+    if (first.malformed || first.text.find("error") != std::string::npos)
+      throw CanError(url + ": server answered '" + first.text + "' instead of " + what);
+    for (std::size_t k = 1; k < elements.size(); ++k) {
+      if (auto m = parse_socketcand_frame(elements[k].text)) frames.push_back(*m);
     }
+    return first.text;
   }
 }
 
@@ -92,12 +97,13 @@ CanChannel CanChannel::connect_socketcand(const std::string& url) {
   channel.socketcand_ = std::make_shared<Socketcand>();
   channel.socketcand_->url = url;
   SocketcandStream& stream = channel.socketcand_->stream;
-  if (expect_element(fd, stream, url, "'< hi >'") != " hi ")
+  std::deque<CanMessage>& frames = channel.socketcand_->frames;
+  if (expect_element(fd, stream, frames, url, "'< hi >'") != " hi ")
     throw CanError(url + ": not a socketcand server (no '< hi >')");
   send_all(fd, "< open " + bus + " >", url);
-  (void)expect_element(fd, stream, url, "'< ok >' to open " + bus);
+  (void)expect_element(fd, stream, frames, url, "'< ok >' to open " + bus);
   send_all(fd, "< rawmode >", url);
-  (void)expect_element(fd, stream, url, "'< ok >' to rawmode");
+  (void)expect_element(fd, stream, frames, url, "'< ok >' to rawmode");
   channel.make_non_blocking();
   return channel;
 }
