@@ -16,6 +16,7 @@ endfunction()
 
 add_library(telecosim_plant STATIC
   src/joint_laws.cpp
+  src/hydraulics.cpp
   src/robot_description.cpp
   src/multibody_model.cpp
   src/twin_parameters.cpp

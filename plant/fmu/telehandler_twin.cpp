@@ -29,6 +29,11 @@ constexpr fmi2ValueReference kEnableFriction = kFirstOwnBoolean,
                              kEnableBacklash = kFirstOwnBoolean + 1,
                              kEnableCompliance = kFirstOwnBoolean + 2;
 constexpr fmi2ValueReference kUrdfFile = kFirstOwnString, kParameterFile = kFirstOwnString + 1;
+// Twin-only outputs: the hydraulic circuit and the payload.
+constexpr fmi2ValueReference kPumpPressure = kFirstOwnReal, kPumpFlow = kFirstOwnReal + 1,
+                             kFlowSharing = kFirstOwnReal + 2, kLoadPressure = kFirstOwnReal + 10,
+                             kPayloadPosition = kFirstOwnReal + 20, kSwayAlong = kFirstOwnReal + 23,
+                             kSwayAcross = kFirstOwnReal + 24, kSwingJoint = kFirstOwnReal + 25;
 
 class TelehandlerTwin final : public Slave {
  public:
@@ -69,6 +74,8 @@ class TelehandlerTwin final : public Slave {
     const pl::TwinState& s = twin_->state();
     w.write_vector(s.q);
     w.write_vector(s.u);
+    w.write(s.swing_q);
+    w.write(s.swing_u);
     w.write(s.motor_position);
     w.write(s.motor_velocity);
     w.write(s.effort);
@@ -90,6 +97,8 @@ class TelehandlerTwin final : public Slave {
     pl::TwinState s;
     s.q = r.read_vector<double>();
     s.u = r.read_vector<double>();
+    s.swing_q = r.read<decltype(s.swing_q)>();
+    s.swing_u = r.read<decltype(s.swing_u)>();
     s.motor_position = r.read<decltype(s.motor_position)>();
     s.motor_velocity = r.read<decltype(s.motor_velocity)>();
     s.effort = r.read<decltype(s.effort)>();
@@ -151,6 +160,19 @@ class TelehandlerTwin final : public Slave {
     for (std::size_t j = 0; j < kJoints.size(); ++j) {
       real(at(kJoint, j)) = joint_index_[j] ? twin_->state().q[*joint_index_[j]] : 0.0;
     }
+    const pl::HydraulicReport& hydraulics = twin_->hydraulics();
+    real(kPumpPressure) = hydraulics.supply.pump_pressure_Pa;
+    real(kPumpFlow) = hydraulics.supply.pump_flow_m3_s;
+    real(kFlowSharing) = hydraulics.supply.sharing;
+    for (std::size_t a = 0; a < kAxes.size(); ++a)
+      real(at(kLoadPressure, a)) = hydraulics.load_pressure_Pa[a];
+    if (twin_->has_cable()) {
+      const pl::PayloadReport payload = twin_->payload();
+      for (std::size_t k = 0; k < 3; ++k) real(at(kPayloadPosition, k)) = payload.p_WPanel_W[k];
+      real(kSwayAlong) = payload.sway_along_jib_rad;
+      real(kSwayAcross) = payload.sway_across_jib_rad;
+      for (std::size_t k = 0; k < 2; ++k) real(at(kSwingJoint, k)) = twin_->state().swing_q[k];
+    }
     if (twin_->fault() && !boolean(kFault)) {
       log(fmi2Warning, "logStatusWarning", "twin fault: non-finite state or input; outputs frozen");
     }
@@ -176,6 +198,31 @@ std::vector<Variable> variables() {
                          .variability = Variability::kFixed,
                          .start = true,
                          .description = std::string(what) + " on the axes that have it"});
+  }
+  v.push_back(
+      real_output("pump_pressure", kPumpPressure, "Pa",
+                  "load-sensing pump pressure: highest load pressure + margin, at most relief"));
+  v.push_back(real_output("pump_flow", kPumpFlow, "m3/s", "flow the pump delivers to the valves"));
+  v.push_back(real_output("flow_sharing", kFlowSharing, "1",
+                          "fraction of its demand every open valve receives (1 = all satisfied)"));
+  for (std::size_t a = 0; a < kAxes.size(); ++a) {
+    v.push_back(real_output(std::string("load_pressure.") + kAxes[a].name, at(kLoadPressure, a),
+                            "Pa", "pressure in the chamber or port carrying the axis's effort"));
+  }
+  for (std::size_t k = 0; k < 3; ++k) {
+    v.push_back(real_output(std::string("payload_position.") + "xyz"[k], at(kPayloadPosition, k),
+                            "m",
+                            "panel centre (where it hangs, also without a panel), base frame"));
+  }
+  v.push_back(real_output("payload_sway_along", kSwayAlong, "rad",
+                          "cable tilt from the vertical along the jib"));
+  v.push_back(real_output("payload_sway_across", kSwayAcross, "rad",
+                          "cable tilt from the vertical across the jib"));
+  for (std::size_t k = 0; k < 2; ++k) {
+    v.push_back(real_output(std::string("joint.payload_swing_") + "xy"[k], at(kSwingJoint, k),
+                            "rad",
+                            k == 0 ? "cable swing about the winch joint frame's x (visualisation)"
+                                   : "cable swing about the swung frame's y (visualisation)"));
   }
   v.push_back(string_parameter("urdf_file", kUrdfFile, "",
                                "URDF of the machine; empty = resources/telehandler.urdf"));

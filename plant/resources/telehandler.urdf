@@ -95,7 +95,7 @@
     <child link="armFork_link"/>
     <origin xyz="6.4 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-2.2" upper="2.2" effort="200000" velocity="0.3"/>
+    <limit lower="-1.3" upper="1.3" effort="90000" velocity="0.3"/>
   </joint>
   <link name="armFork_link">
     <inertial>

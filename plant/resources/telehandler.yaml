@@ -7,15 +7,36 @@ physics_step_s: 0.002
 # The telescope sections are held together by a stiff spring-damper.
 section_coupling_stiffness_N_m: 2.0e7
 section_coupling_damping_Ns_m: 5.0e4
-payload_link: winch_link
+# One load-sensing variable pump feeds every axis through pressure-compensated
+# valves (docs/twin.md, "Hydraulic circuit"). Plausible for the class: an
+# engine of about 75 kW at working speed of which 40 kW reach the pump,
+# 200 L/min, 300 bar.
+hydraulics:
+  pump_max_flow_m3_s: 3.333e-3       # 200 L/min
+  margin_pressure_Pa: 2.0e6          # 20 bar load-sensing margin
+  relief_pressure_Pa: 3.0e7          # 300 bar main relief
+  power_limit_W: 40000
+  overrunning_pressure_Pa: 3.0e6     # over-centre pilot pressure when lowering
+  port_relief_pressure_Pa: 3.6e7     # load-holding valves' relief
+# The panel on the hook: a sandwich panel 6 m x 1.2 m x 0.1 m held flat by a
+# vacuum lifter, its centre 0.8 m below the hook; the cable swings.
+payload:
+  link: winch_link
+  hook_to_panel_centre_m: 0.8
+  panel_size_m: [6.0, 1.2, 0.1]
+  sway_damping_ratio: 0.02
 
+# hydraulic_damping: the valve's damping of the oil column's mode, sized for
+# a damping ratio of about 0.2 at luff 0.3 rad, extension 2-6 m.
 axes:
   slew:
     joints: [base_to_cylinder_joint]
-    max_speed_rad_s: 0.2
-    max_effort_Nm: 400000
+    actuator: motor                    # slewing motor through its gear ring
+    valve_flow_m3_s: 1.333e-3          # 80 L/min: 0.2 rad/s
+    hydraulic_motor_displacement_m3_rad: 6.67e-3
     max_effort_rate_Nm_s: 2.0e6
     hydraulic_stiffness_Nm_rad: 2.0e7
+    hydraulic_damping_Nms_rad: 7.0e5
     compliance: true
     motor_inertia_kgm2: 5000
     motor_damping_Nms_rad: 2.0e4
@@ -33,10 +54,17 @@ axes:
     encoder_resolution_rad: 9.5873799e-5   # 2 pi / 2^16
   luff:
     joints: [cylinder_to_arm1_joint]
-    max_speed_rad_s: 0.08
-    max_effort_Nm: 2.5e6
+    actuator: cylinder                 # two lift cylinders on a pin triangle
+    valve_flow_m3_s: 3.0e-3            # 180 L/min
+    cylinder_count: 2
+    cylinder_bore_diameter_m: 0.125
+    cylinder_rod_diameter_m: 0.08
+    cylinder_base_pin_distance_m: 1.6  # turret pin to boom pivot
+    cylinder_rod_pin_distance_m: 2.2   # boom pin to boom pivot
+    cylinder_angle_at_zero_rad: 0.62
     max_effort_rate_Nm_s: 1.0e7
     hydraulic_stiffness_Nm_rad: 1.0e8
+    hydraulic_damping_Nms_rad: 1.8e6
     motor_inertia_kgm2: 2.0e4
     motor_damping_Nms_rad: 1.0e5
     stiffness_Nm_rad: 2.0e8
@@ -48,10 +76,14 @@ axes:
     encoder_resolution_rad: 1.0e-4
   extension:
     joints: [arm_link1_to_arm2_joint, arm_link2_to_arm3_joint, arm_link3_to_arm4_joint]
-    max_speed_m_s: 0.3
-    max_effort_N: 300000
+    actuator: cylinder                 # one cylinder, chains drive the outer sections
+    valve_flow_m3_s: 2.0e-3            # 120 L/min
+    cylinder_bore_diameter_m: 0.125
+    cylinder_rod_diameter_m: 0.09
+    cylinder_motion_ratio: 2
     max_effort_rate_N_s: 2.0e6
     hydraulic_stiffness_N_m: 5.0e7
+    hydraulic_damping_Ns_m: 1.1e5
     motor_inertia_kg: 500
     motor_damping_Ns_m: 5000
     stiffness_N_m: 5.0e7
@@ -65,10 +97,16 @@ axes:
     encoder_resolution_m: 1.0e-3
   fork:
     joints: [arm_link4_to_armFork_joint]
-    max_speed_rad_s: 0.3
-    max_effort_Nm: 200000
+    actuator: cylinder                 # carriage tilt cylinder on a pin triangle
+    valve_flow_m3_s: 1.2e-3            # 72 L/min
+    cylinder_bore_diameter_m: 0.125
+    cylinder_rod_diameter_m: 0.07
+    cylinder_base_pin_distance_m: 0.7
+    cylinder_rod_pin_distance_m: 0.5
+    cylinder_angle_at_zero_rad: 1.5708
     max_effort_rate_Nm_s: 2.0e6
     hydraulic_stiffness_Nm_rad: 2.0e6
+    hydraulic_damping_Nms_rad: 1.2e4
     motor_inertia_kgm2: 50
     motor_damping_Nms_rad: 500
     stiffness_Nm_rad: 2.0e6
@@ -79,10 +117,12 @@ axes:
     encoder_resolution_rad: 1.0e-4
   basket:
     joints: [basket_link_to_armFork_joint]
-    max_speed_rad_s: 0.3
-    max_effort_Nm: 40000
+    actuator: motor                    # rotator motor
+    valve_flow_m3_s: 4.0e-4            # 24 L/min: 0.3 rad/s
+    hydraulic_motor_displacement_m3_rad: 1.333e-3
     max_effort_rate_Nm_s: 4.0e5
     hydraulic_stiffness_Nm_rad: 1.0e6
+    hydraulic_damping_Nms_rad: 9.0e3
     motor_inertia_kgm2: 20
     motor_damping_Nms_rad: 200
     stiffness_Nm_rad: 1.0e6
@@ -97,10 +137,12 @@ axes:
     encoder_single_turn: true
   crane:
     joints: [basket_crane_link_to_basket_link]
-    max_speed_rad_s: 0.2
-    max_effort_Nm: 30000
+    actuator: motor
+    valve_flow_m3_s: 2.0e-4            # 12 L/min: 0.2 rad/s
+    hydraulic_motor_displacement_m3_rad: 1.0e-3
     max_effort_rate_Nm_s: 3.0e5
     hydraulic_stiffness_Nm_rad: 5.0e5
+    hydraulic_damping_Nms_rad: 2.7e3
     motor_inertia_kgm2: 10
     motor_damping_Nms_rad: 100
     stiffness_Nm_rad: 5.0e5
@@ -112,10 +154,12 @@ axes:
     encoder_resolution_rad: 1.0e-4
   winch:
     joints: [winch_link_to_basket_crane_link]
-    max_speed_m_s: 0.5
-    max_effort_N: 20000
+    actuator: motor                    # winch motor and drum
+    valve_flow_m3_s: 6.67e-4           # 40 L/min: 0.5 m/s
+    hydraulic_motor_displacement_m3_m: 1.333e-3
     max_effort_rate_N_s: 2.0e5
     hydraulic_stiffness_N_m: 1.0e6
+    hydraulic_damping_Ns_m: 3.5e3
     motor_inertia_kg: 20
     motor_damping_Ns_m: 200
     stiffness_N_m: 2.0e6

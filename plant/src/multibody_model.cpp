@@ -40,8 +40,13 @@ SimTK::MassProperties mass_properties(const LinkDescription& l) {
 }  // namespace
 
 MultibodyModel::MultibodyModel(RobotDescription robot, const SimTK::Vec3& g_W,
-                               const std::vector<std::vector<std::size_t>>& coupled_joints)
+                               const std::vector<std::vector<std::size_t>>& coupled_joints,
+                               const std::optional<HangingLoad>& load)
     : robot_(std::move(robot)), g_W_(g_W), matter_(system_), forces_(system_) {
+  if (load && (load->cable_joint >= robot_.joints.size() ||
+               robot_.joints[load->cable_joint].type != JointType::kPrismatic)) {
+    throw std::invalid_argument("the hanging load's cable joint must be a prismatic joint");
+  }
   link_bodies_.assign(robot_.links.size(), SimTK::GroundIndex);
   joint_bodies_.assign(robot_.joints.size(), SimTK::GroundIndex);
   for (std::size_t j = 0; j < robot_.joints.size(); ++j) {
@@ -64,10 +69,31 @@ MultibodyModel::MultibodyModel(RobotDescription robot, const SimTK::Vec3& g_W,
         const Eigen::Matrix3d R = align(Eigen::Vector3d::UnitX(), joint.axis_J);
         Eigen::Isometry3d X_PF = joint.X_PJ;
         X_PF.linear() = X_PF.linear() * R;
-        SimTK::MobilizedBody::Slider slider(const_cast<SimTK::MobilizedBody&>(parent),
+        const SimTK::MobilizedBody* slide_parent = &parent;
+        if (load && load->cable_joint == j) {
+          // Cable frame C: the joint frame turned so that -z_C is the axis;
+          // it swings on the Universal, and the joint slides in it.
+          const Eigen::Matrix3d R_JC = align(-Eigen::Vector3d::UnitZ(), joint.axis_J);
+          Eigen::Isometry3d X_PC = joint.X_PJ;
+          X_PC.linear() = X_PC.linear() * R_JC;
+          SimTK::MobilizedBody::Universal swing(const_cast<SimTK::MobilizedBody&>(parent),
+                                                to_simtk(X_PC), SimTK::Body::Massless(),
+                                                SimTK::Transform());
+          swing_ = swing.getMobilizedBodyIndex();
+          slide_parent = &matter_.getMobilizedBody(swing_);
+          X_PF = Eigen::Isometry3d::Identity();
+          X_PF.linear() = R_JC.transpose() * R;
+        }
+        SimTK::MobilizedBody::Slider slider(const_cast<SimTK::MobilizedBody&>(*slide_parent),
                                             to_simtk(X_PF), body,
                                             SimTK::Transform(to_simtk(R), SimTK::Vec3(0)));
         index = slider.getMobilizedBodyIndex();
+        if (load && load->cable_joint == j && load->payload_M_Hook.getMass() > 0) {
+          SimTK::MobilizedBody::Weld panel(slider, SimTK::Transform(),
+                                           SimTK::Body::Rigid(load->payload_M_Hook),
+                                           SimTK::Transform());
+          payload_ = panel.getMobilizedBodyIndex();
+        }
         break;
       }
       case JointType::kFixed: {

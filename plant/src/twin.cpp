@@ -8,69 +8,206 @@
 
 namespace telecosim::plant {
 
+namespace {
+
+constexpr double kGravity = 9.80665;
+
+/// Mass properties of a uniform box of mass m with its centre at p (frame
+/// H), about the origin of H, in H's axes.
+SimTK::MassProperties box(double m, const std::array<double, 3>& size, const Eigen::Vector3d& p) {
+  const double x = size[0], y = size[1], z = size[2];
+  const SimTK::Inertia central(m / 12 * (y * y + z * z), m / 12 * (x * x + z * z),
+                               m / 12 * (x * x + y * y));
+  const SimTK::Vec3 com(p.x(), p.y(), p.z());
+  return SimTK::MassProperties(m, com, central.shiftFromMassCenter(com, m));
+}
+
+int direction(double command) { return command > 0 ? 1 : (command < 0 ? -1 : 0); }
+
+}  // namespace
+
 class Twin::Impl {
  public:
-  Impl(RobotDescription robot, const TwinParameters& p)
-      : model_holder_(make_model(std::move(robot), p)),
-        model_(*model_holder_),
-        state_(model_.make_state()) {
+  Impl(RobotDescription robot, const TwinParameters& p) : robot_(std::move(robot)), p_(p) {
     for (const AxisParameters& a : p.axes) {
       std::vector<std::size_t> joints;
-      for (const std::string& name : a.joints) joints.push_back(*model_.robot().find_joint(name));
-      axis_joints_.push_back(joints);
-    }
-    if (!p.payload_link.empty()) {
-      const auto link = model_.robot().find_link(p.payload_link);
-      if (!link)
-        throw std::runtime_error("payload link '" + p.payload_link + "' is not in the URDF");
-      payload_link_ = *link;
-    }
-    mobility_forces_ = SimTK::Vector(state_.getNU(), 0.0);
-    locked_.fill(false);
-    coupling_stiffness_ = p.section_coupling_stiffness;
-    coupling_damping_ = p.section_coupling_damping;
-  }
-
-  /// Check the axis map against the URDF, then build the model with the
-  /// joints of each multi-joint axis coupled.
-  static std::unique_ptr<MultibodyModel> make_model(RobotDescription r, const TwinParameters& p) {
-    for (const AxisParameters& a : p.axes) {
       for (const std::string& j : a.joints) {
-        if (!r.find_joint(j)) {
+        const auto index = robot_.find_joint(j);
+        if (!index) {
           throw std::runtime_error("axis '" + a.name + "' names joint '" + j +
                                    "', which the URDF does not have");
         }
+        joints.push_back(*index);
+      }
+      axis_joints_.push_back(joints);
+      // A pin triangle must not fold flat (zero lever arm) within the travel.
+      const JointDescription& first = robot_.joints[joints[0]];
+      if (a.actuator.pin_triangle && first.type == JointType::kRevolute) {
+        constexpr double kPi = 3.14159265358979323846;
+        const double low = a.actuator.angle_at_zero_rad + first.lower;
+        const double high = a.actuator.angle_at_zero_rad + first.upper;
+        if (low <= 0 || high >= kPi) {
+          throw std::runtime_error("axis '" + a.name + "': its cylinder's pin angle runs from " +
+                                   std::to_string(low) + " to " + std::to_string(high) +
+                                   " rad over the joint's travel; it must stay in (0, pi)" +
+                                   " (the lever arm vanishes at 0 and pi)");
+        }
       }
     }
-    return std::make_unique<MultibodyModel>(std::move(r), SimTK::Vec3(0, 0, -9.80665));
+    if (!p.payload.link.empty()) {
+      const auto link = robot_.find_link(p.payload.link);
+      if (!link)
+        throw std::runtime_error("payload link '" + p.payload.link + "' is not in the URDF");
+      for (std::size_t j = 0; j < robot_.joints.size(); ++j) {
+        if (robot_.joints[j].child_link == *link) cable_joint_ = j;
+      }
+      if (!cable_joint_ || robot_.joints[*cable_joint_].type != JointType::kPrismatic) {
+        throw std::runtime_error("payload link '" + p.payload.link +
+                                 "' must hang on a prismatic joint (the winch cable)");
+      }
+    }
+    build(0.0);
   }
 
-  std::unique_ptr<MultibodyModel> model_holder_;
-  MultibodyModel& model_;
+  /// (Re)build the Simbody system for a payload mass; the caller restores
+  /// the state.
+  void build(double payload_kg) {
+    std::optional<HangingLoad> load;
+    if (cable_joint_) {
+      load = HangingLoad{};
+      load->cable_joint = *cable_joint_;
+      if (payload_kg > 0) {
+        const JointDescription& cable = robot_.joints[*cable_joint_];
+        load->payload_M_Hook = box(payload_kg, p_.payload.panel_size_m,
+                                   p_.payload.hook_to_panel_centre_m * cable.axis_J);
+      }
+    }
+    model_ = std::make_unique<MultibodyModel>(robot_, SimTK::Vec3(0, 0, -kGravity),
+                                              std::vector<std::vector<std::size_t>>{}, load);
+    state_ = model_->make_state();
+    mobility_forces_ = SimTK::Vector(state_.getNU(), 0.0);
+    locked_.fill(false);
+    built_payload_kg_ = payload_kg;
+    if (cable_joint_) hanging_ = hanging_body(payload_kg);
+  }
+
+  /// Mass, centre and inertia of what hangs on the cable (hook + panel), in
+  /// the hook frame; the cable's pendulum parameters follow from them.
+  struct Hanging {
+    double mass_kg = 0;
+    Eigen::Vector3d p_HoHcm_H = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d I_Hcm_H = Eigen::Matrix3d::Zero();
+  };
+  Hanging hanging_body(double payload_kg) const {
+    const JointDescription& cable = robot_.joints[*cable_joint_];
+    const LinkDescription& hook = robot_.links[cable.child_link];
+    const Eigen::Vector3d p_panel = p_.payload.hook_to_panel_centre_m * cable.axis_J;
+    const auto& size = p_.payload.panel_size_m;
+    Eigen::Matrix3d I_panel = Eigen::Matrix3d::Zero();
+    I_panel.diagonal() << payload_kg / 12 * (size[1] * size[1] + size[2] * size[2]),
+        payload_kg / 12 * (size[0] * size[0] + size[2] * size[2]),
+        payload_kg / 12 * (size[0] * size[0] + size[1] * size[1]);
+    Hanging h;
+    h.mass_kg = hook.mass_kg + payload_kg;
+    h.p_HoHcm_H = (hook.mass_kg * hook.p_LoLcm_L + payload_kg * p_panel) / h.mass_kg;
+    auto shifted = [&](double m, const Eigen::Vector3d& c, const Eigen::Matrix3d& I) {
+      const Eigen::Vector3d d = c - h.p_HoHcm_H;
+      return Eigen::Matrix3d(
+          I + m * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose()));
+    };
+    h.I_Hcm_H =
+        shifted(hook.mass_kg, hook.p_LoLcm_L, hook.I_Lcm_L) + shifted(payload_kg, p_panel, I_panel);
+    return h;
+  }
+
+  /// Viscous damping coefficients of the two swing angles for the damping
+  /// ratio zeta of the small swing: c = 2 zeta sqrt(m g l I_pivot), with l
+  /// the depth of the hanging centre of mass below the cable's top.
+  std::array<double, 2> sway_damping(double cable_length) const {
+    const JointDescription& cable = robot_.joints[*cable_joint_];
+    // In the hook frame (= the cable frame up to a fixed turn about the
+    // axis), the pivot is at -cable_length along the axis.
+    const Eigen::Vector3d r = hanging_.p_HoHcm_H + cable_length * cable.axis_J;
+    const double l = std::max(r.dot(cable.axis_J), 1e-3);
+    // The swing turns about the cable frame's x, then its y (MultibodyModel).
+    const Eigen::Matrix3d R_JC =
+        Eigen::Quaterniond::FromTwoVectors(-Eigen::Vector3d::UnitZ(), cable.axis_J)
+            .toRotationMatrix();
+    const Eigen::Vector3d ax = R_JC.col(0);
+    const Eigen::Vector3d ay = R_JC.col(1);
+    std::array<double, 2> c{};
+    const double m = hanging_.mass_kg;
+    for (int k = 0; k < 2; ++k) {
+      const Eigen::Vector3d& e = k == 0 ? ax : ay;
+      const double I = e.dot(hanging_.I_Hcm_H * e) + m * l * l;
+      c[static_cast<std::size_t>(k)] =
+          2 * p_.payload.sway_damping_ratio * std::sqrt(m * kGravity * l * I);
+    }
+    return c;
+  }
+
+  RobotDescription robot_;
+  const TwinParameters& p_;
+  std::unique_ptr<MultibodyModel> model_;
   SimTK::State state_;
   std::vector<std::vector<std::size_t>> axis_joints_;
-  std::optional<std::size_t> payload_link_;
+  std::optional<std::size_t> cable_joint_;
+  Hanging hanging_;
+  double built_payload_kg_ = 0;
   std::array<double, kTwinAxes> command_{};
   std::array<double, kTwinAxes> external_{};
   double payload_kg_ = 0;
   SimTK::Vector mobility_forces_;
   std::array<bool, kTwinAxes> locked_{};
-  double coupling_stiffness_ = 0;
-  double coupling_damping_ = 0;
+  HydraulicReport hydraulics_;
+
+  const MultibodyModel& model() const { return *model_; }
 
   double position(std::size_t axis) const {
     double q = 0;
-    for (std::size_t j : axis_joints_[axis]) q += model_.joint_position(state_, j);
+    for (std::size_t j : axis_joints_[axis]) q += model_->joint_position(state_, j);
     return q;
   }
   double velocity(std::size_t axis) const {
     double v = 0;
-    for (std::size_t j : axis_joints_[axis]) v += model_.joint_velocity(state_, j);
+    for (std::size_t j : axis_joints_[axis]) v += model_->joint_velocity(state_, j);
     return v;
   }
   void set_velocity(std::size_t axis, double v) {
     const double share = v / static_cast<double>(axis_joints_[axis].size());
-    for (std::size_t j : axis_joints_[axis]) model_.set_joint_velocity(state_, j, share);
+    for (std::size_t j : axis_joints_[axis]) model_->set_joint_velocity(state_, j, share);
+  }
+
+  /// TwinState -> Simbody state (positions and velocities).
+  void write(const TwinState& s) {
+    for (std::size_t j = 0; j < s.q.size(); ++j) {
+      model_->set_joint_position(state_, j, s.q[j]);
+      model_->set_joint_velocity(state_, j, s.u[j]);
+    }
+    if (const SimTK::MobilizedBody* swing = model_->swing_body()) {
+      for (int k = 0; k < 2; ++k) {
+        swing->setOneQ(state_, SimTK::MobilizerQIndex(k), s.swing_q[static_cast<std::size_t>(k)]);
+        swing->setOneU(state_, SimTK::MobilizerUIndex(k), s.swing_u[static_cast<std::size_t>(k)]);
+      }
+    }
+  }
+  /// Simbody state -> TwinState; false if anything is not finite.
+  bool read(TwinState& s) const {
+    bool finite = true;
+    for (std::size_t j = 0; j < s.q.size(); ++j) {
+      s.q[j] = model_->joint_position(state_, j);
+      s.u[j] = model_->joint_velocity(state_, j);
+      finite = finite && std::isfinite(s.q[j]) && std::isfinite(s.u[j]);
+    }
+    if (const SimTK::MobilizedBody* swing = model_->swing_body()) {
+      for (int k = 0; k < 2; ++k) {
+        s.swing_q[static_cast<std::size_t>(k)] = swing->getOneQ(state_, SimTK::MobilizerQIndex(k));
+        s.swing_u[static_cast<std::size_t>(k)] = swing->getOneU(state_, SimTK::MobilizerUIndex(k));
+        finite = finite && std::isfinite(s.swing_q[static_cast<std::size_t>(k)]) &&
+                 std::isfinite(s.swing_u[static_cast<std::size_t>(k)]);
+      }
+    }
+    return finite;
   }
 
   void apply_locks(const std::array<bool, kTwinAxes>& want) {
@@ -79,9 +216,9 @@ class Twin::Impl {
       if (want[a]) set_velocity(a, 0.0);
       for (std::size_t j : axis_joints_[a]) {
         if (want[a]) {
-          model_.joint_body(j).lock(state_, SimTK::Motion::Velocity);
+          model_->joint_body(j).lock(state_, SimTK::Motion::Velocity);
         } else {
-          model_.joint_body(j).unlock(state_);
+          model_->joint_body(j).unlock(state_);
         }
       }
       locked_[a] = want[a];
@@ -91,30 +228,46 @@ class Twin::Impl {
   /// Mobility forces: `axis_force` on every joint of each axis (the power of
   /// an axis force F on the summed position is F times the summed velocity),
   /// plus the stiff spring-damper that keeps the sections of a multi-joint
-  /// axis together (q_k = q_first), cheaper than a Simbody constraint.
+  /// axis together (q_k = q_first), cheaper than a Simbody constraint, plus
+  /// the cable's sway damping.
   void set_forces(const std::array<double, kTwinAxes>& axis_force) {
     mobility_forces_ = 0;
     for (std::size_t a = 0; a < kTwinAxes; ++a) {
       const auto& joints = axis_joints_[a];
-      for (std::size_t j : joints) mobility_forces_[model_.mobility(j)] += axis_force[a];
+      for (std::size_t j : joints) mobility_forces_[model_->mobility(j)] += axis_force[a];
       const std::size_t first = joints[0];
       for (std::size_t k = 1; k < joints.size(); ++k) {
         const double stretch =
-            model_.joint_position(state_, joints[k]) - model_.joint_position(state_, first);
+            model_->joint_position(state_, joints[k]) - model_->joint_position(state_, first);
         const double rate =
-            model_.joint_velocity(state_, joints[k]) - model_.joint_velocity(state_, first);
-        const double f = -coupling_stiffness_ * stretch - coupling_damping_ * rate;
-        mobility_forces_[model_.mobility(joints[k])] += f;
-        mobility_forces_[model_.mobility(first)] -= f;
+            model_->joint_velocity(state_, joints[k]) - model_->joint_velocity(state_, first);
+        const double f =
+            -p_.section_coupling_stiffness * stretch - p_.section_coupling_damping * rate;
+        mobility_forces_[model_->mobility(joints[k])] += f;
+        mobility_forces_[model_->mobility(first)] -= f;
       }
     }
-    model_.discrete_forces().setAllMobilityForces(state_, mobility_forces_);
-    model_.discrete_forces().clearAllBodyForces(state_);
-    if (payload_link_ && payload_kg_ > 0) {
-      model_.discrete_forces().setOneBodyForce(
-          state_, model_.link_body(*payload_link_),
-          SimTK::SpatialVec(SimTK::Vec3(0), payload_kg_ * model_.gravity()));
+    if (const SimTK::MobilizedBody* swing = model_->swing_body()) {
+      const auto c = sway_damping(model_->joint_position(state_, *cable_joint_));
+      for (int k = 0; k < 2; ++k) {
+        const int ui = swing->getFirstUIndex(state_) + k;
+        mobility_forces_[ui] =
+            -c[static_cast<std::size_t>(k)] * swing->getOneU(state_, SimTK::MobilizerUIndex(k));
+      }
     }
+    model_->discrete_forces().setAllMobilityForces(state_, mobility_forces_);
+  }
+
+  /// Swing angles that hang the cable vertically at the current positions.
+  /// @pre the swing angles are 0.
+  std::array<double, 2> hanging_swing() {
+    const SimTK::MobilizedBody* swing = model_->swing_body();
+    model_->system().realize(state_, SimTK::Stage::Position);
+    const SimTK::Rotation R_GF = swing->getParentMobilizedBody().getBodyRotation(state_) *
+                                 swing->getInboardFrame(state_).R();
+    // Rx(a) Ry(b) z = up expressed in F.
+    const SimTK::Vec3 v = ~R_GF * SimTK::Vec3(0, 0, 1);
+    return {std::atan2(-v[1], v[2]), std::asin(std::clamp(v[0], -1.0, 1.0))};
   }
 };
 
@@ -123,17 +276,23 @@ Twin::Twin(RobotDescription robot, TwinParameters parameters) : parameters_(std:
     throw std::runtime_error("the twin needs parameters for its 7 axes");
   }
   impl_ = std::make_unique<Impl>(std::move(robot), parameters_);
-  state_.q.assign(impl_->model_.robot().joints.size(), 0.0);
+  state_.q.assign(impl_->robot_.joints.size(), 0.0);
   state_.u.assign(state_.q.size(), 0.0);
   set_configuration({}, 0.0);
 }
 
 Twin::~Twin() = default;
 
-const RobotDescription& Twin::robot() const { return impl_->model_.robot(); }
+const RobotDescription& Twin::robot() const { return impl_->robot_; }
+const HydraulicReport& Twin::hydraulics() const { return impl_->hydraulics_; }
+bool Twin::has_cable() const { return impl_->cable_joint_.has_value(); }
 
 double Twin::axis_position(std::size_t axis) const { return impl_->position(axis); }
 double Twin::axis_velocity(std::size_t axis) const { return impl_->velocity(axis); }
+
+double Twin::actuator_position(std::size_t axis) const {
+  return parameters_.axes[axis].compliance ? state_.motor_position[axis] : axis_position(axis);
+}
 
 double Twin::measured_position(std::size_t axis) const {
   return parameters_.axes[axis].encoder.read(axis_position(axis));
@@ -163,14 +322,12 @@ void Twin::set_external_effort(std::size_t axis, double effort) {
 
 std::array<double, kTwinAxes> Twin::holding_efforts() const {
   Impl& m = *impl_;
-  SimTK::Vector_<SimTK::SpatialVec> extra(m.model_.matter().getNumBodies(),
-                                          SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
-  if (m.payload_link_) {
-    extra[m.model_.link_body(*m.payload_link_).getMobilizedBodyIndex()] =
-        SimTK::SpatialVec(SimTK::Vec3(0), m.payload_kg_ * m.model_.gravity());
+  if (m.built_payload_kg_ != m.payload_kg_) {
+    m.build(m.payload_kg_);
+    m.write(state_);
   }
-  m.model_.system().realize(m.state_, SimTK::Stage::Position);
-  const SimTK::Vector per_joint = m.model_.holding_forces(m.state_, extra);
+  m.model_->system().realize(m.state_, SimTK::Stage::Position);
+  const SimTK::Vector per_joint = m.model_->holding_forces(m.state_, {});
   std::array<double, kTwinAxes> holding{};
   for (std::size_t a = 0; a < kTwinAxes; ++a) {
     // An axis force F on each of its n coupled joints balances their sum.
@@ -183,22 +340,30 @@ std::array<double, kTwinAxes> Twin::holding_efforts() const {
 
 void Twin::set_configuration(const std::array<double, kTwinAxes>& positions, double payload_kg) {
   Impl& m = *impl_;
-  m.apply_locks({});
   m.payload_kg_ = std::max(0.0, payload_kg);
+  m.build(m.payload_kg_);
   state_ = TwinState{};
-  state_.q.assign(m.model_.robot().joints.size(), 0.0);
+  state_.q.assign(m.robot_.joints.size(), 0.0);
   state_.u.assign(state_.q.size(), 0.0);
   for (std::size_t a = 0; a < kTwinAxes; ++a) {
     const double share = positions[a] / static_cast<double>(m.axis_joints_[a].size());
     for (std::size_t j : m.axis_joints_[a]) state_.q[j] = share;
   }
-  for (std::size_t j = 0; j < state_.q.size(); ++j)
-    m.model_.set_joint_position(m.state_, j, state_.q[j]);
-  m.state_.updU() = 0;
+  m.write(state_);
+  if (m.cable_joint_) {
+    state_.swing_q = m.hanging_swing();
+    m.write(state_);
+  }
   const std::array<double, kTwinAxes> hold = holding_efforts();
   for (std::size_t a = 0; a < kTwinAxes; ++a) {
     const AxisParameters& p = parameters_.axes[a];
-    state_.effort[a] = std::clamp(hold[a], -p.max_effort, p.max_effort);
+    // The load-holding valves hold up to the port relief.
+    const double x = positions[a];
+    const double limit_up =
+        parameters_.pump.port_relief_pressure_Pa * p.actuator.displacement(x, 1);
+    const double limit_down =
+        parameters_.pump.port_relief_pressure_Pa * p.actuator.displacement(x, -1);
+    state_.effort[a] = std::clamp(hold[a], -limit_down, limit_up);
     // Twist the transmission so that it carries the holding effort.
     const double gap = p.backlash ? p.backlash_half_gap : 0.0;
     const double twist = p.compliance ? state_.effort[a] / p.stiffness : 0.0;
@@ -230,9 +395,9 @@ double Twin::link_inertia(std::size_t axis) const {
     std::array<double, kTwinAxes> f{};
     f[axis] = force;
     m.set_forces(f);
-    m.model_.system().realize(m.state_, SimTK::Stage::Acceleration);
+    m.model_->system().realize(m.state_, SimTK::Stage::Acceleration);
     double a = 0;
-    for (std::size_t j : m.axis_joints_[axis]) a += m.state_.getUDot()[m.model_.mobility(j)];
+    for (std::size_t j : m.axis_joints_[axis]) a += m.state_.getUDot()[m.model_->mobility(j)];
     return a;
   };
   const double a0 = acceleration(0.0);
@@ -243,17 +408,10 @@ double Twin::link_inertia(std::size_t axis) const {
 
 double Twin::mechanical_energy() const {
   Impl& m = *impl_;
-  for (std::size_t j = 0; j < state_.q.size(); ++j) {
-    m.model_.set_joint_position(m.state_, j, state_.q[j]);
-    m.model_.set_joint_velocity(m.state_, j, state_.u[j]);
-  }
-  m.model_.system().realize(m.state_, SimTK::Stage::Dynamics);
-  double e = m.model_.system().calcKineticEnergy(m.state_) +
-             m.model_.system().calcPotentialEnergy(m.state_);
-  if (m.payload_link_ && m.payload_kg_ > 0) {
-    e -= m.payload_kg_ * ~m.model_.gravity() *
-         m.model_.link_body(*m.payload_link_).getBodyOriginLocation(m.state_);
-  }
+  m.write(state_);
+  m.model_->system().realize(m.state_, SimTK::Stage::Dynamics);
+  double e = m.model_->system().calcKineticEnergy(m.state_) +
+             m.model_->system().calcPotentialEnergy(m.state_);
   for (std::size_t a = 0; a < kTwinAxes; ++a) {
     const auto& joints = m.axis_joints_[a];
     for (std::size_t k = 1; k < joints.size(); ++k) {
@@ -273,16 +431,44 @@ double Twin::mechanical_energy() const {
   return e;
 }
 
+PayloadReport Twin::payload() const {
+  Impl& m = *impl_;
+  PayloadReport r;
+  if (!m.cable_joint_) return r;
+  m.write(state_);
+  m.model_->system().realize(m.state_, SimTK::Stage::Position);
+  const JointDescription& cable = m.robot_.joints[*m.cable_joint_];
+  const SimTK::MobilizedBody& hook = m.model_->joint_body(*m.cable_joint_);
+  const Eigen::Vector3d p_panel = m.p_.payload.hook_to_panel_centre_m * cable.axis_J;
+  const SimTK::Vec3 p_W = hook.findStationLocationInGround(
+      m.state_, SimTK::Vec3(p_panel.x(), p_panel.y(), p_panel.z()));
+  r.p_WPanel_W = {p_W[0], p_W[1], p_W[2]};
+  // The cable hangs along -z of the swing frame; tilt it from the vertical
+  // in the jib's heading (the swing's inboard frame x, made horizontal).
+  const SimTK::MobilizedBody& swing = *m.model_->swing_body();
+  const SimTK::Rotation& R_GC = swing.getBodyRotation(m.state_);
+  const SimTK::Rotation R_GF = swing.getParentMobilizedBody().getBodyRotation(m.state_) *
+                               swing.getInboardFrame(m.state_).R();
+  const SimTK::Vec3 down = -R_GC.z();
+  SimTK::Vec3 along = R_GF.x();
+  along[2] = 0;
+  if (along.norm() < 1e-9) along = SimTK::Vec3(1, 0, 0);  // jib vertical: any heading
+  along = along.normalize();
+  const SimTK::Vec3 across(-along[1], along[0], 0);
+  r.sway_along_jib_rad = std::atan2(~down * along, -down[2]);
+  r.sway_across_jib_rad = std::atan2(~down * across, -down[2]);
+  return r;
+}
+
 void Twin::advance(long steps) {
   Impl& m = *impl_;
   const double h = parameters_.physics_step_s;
+  const PumpParameters& pump = parameters_.pump;
   TwinState& s = state_;
-  const std::size_t nq = s.q.size();
+  // A new payload mass (picked up or set down): the panel's body changes.
+  if (m.built_payload_kg_ != m.payload_kg_) m.build(m.payload_kg_);
   // The Simbody state mirrors TwinState; write it once, then step on it.
-  for (std::size_t j = 0; j < nq; ++j) {
-    m.model_.set_joint_position(m.state_, j, s.q[j]);
-    m.model_.set_joint_velocity(m.state_, j, s.u[j]);
-  }
+  m.write(s);
   double extension = 0;
   for (long step = 0; step < steps && !s.fault; ++step) {
     extension = m.position(2);
@@ -291,20 +477,48 @@ void Twin::advance(long steps) {
     std::array<double, kTwinAxes> transmitted{};
     std::array<double, kTwinAxes> old_velocity{};
     std::array<double, kTwinAxes> static_limit{};
+    std::array<double, kTwinAxes> command{};
+    std::array<double, kTwinAxes> actuator_x{};
+    std::array<FlowDemand, kTwinAxes> demand{};
+    std::array<double, kTwinAxes> actuator{};  ///< column effort + valve damping
+    // The supply: every open valve's flow and load pressure.
     for (std::size_t a = 0; a < kTwinAxes; ++a) {
       const AxisParameters& p = parameters_.axes[a];
-      const double cq = drive_fraction(quantise_drive(m.command_[a]));
+      command[a] = drive_fraction(quantise_drive(m.command_[a]));
+      actuator_x[a] = p.compliance ? s.motor_position[a] : m.position(a);
+      const int dir = direction(command[a]);
+      if (dir == 0) continue;
+      demand[a].flow_m3_s = std::abs(command[a]) * p.actuator.valve_flow_m3_s;
+      demand[a].load_pressure_Pa =
+          load_pressure(pump, s.effort[a], dir, p.actuator.displacement(actuator_x[a], dir));
+    }
+    m.hydraulics_.supply = share_flow(pump, demand.data(), demand.size());
+    for (std::size_t a = 0; a < kTwinAxes; ++a) {
+      const AxisParameters& p = parameters_.axes[a];
       const double v = m.velocity(a);
       old_velocity[a] = v;
-      // Hydraulics, eq. 4: effort rate from the flow mismatch, limited, then
-      // the effort itself saturated.
+      // Hydraulics: the oil column's effort follows the granted flow, up to
+      // relief (eq. 4a as a consequence), rate-limited (4b).
+      const int dir = direction(command[a]);
+      const double x = actuator_x[a];
+      const double k_up = p.actuator.displacement(x, 1);
+      const double k_down = p.actuator.displacement(x, -1);
+      const double k_in = dir >= 0 ? k_up : k_down;
+      const double flow_speed = m.hydraulics_.supply.sharing * demand[a].flow_m3_s / k_in;
       const double v_motor = p.compliance ? s.motor_velocity[a] : v;
-      double rate = p.hydraulic_stiffness * (cq * p.max_speed - v_motor);
-      if (p.max_effort_rate > 0) rate = std::clamp(rate, -p.max_effort_rate, p.max_effort_rate);
-      double tau = s.effort[a] + h * rate;
-      s.saturated[a] = std::abs(tau) >= p.max_effort;
-      s.effort[a] = std::clamp(tau, -p.max_effort, p.max_effort);
-      transmitted[a] = transmission_effort(a);
+      const EffortStep e =
+          step_effort(s.effort[a], dir, flow_speed, v_motor, p.hydraulic_stiffness, h,
+                      pump.relief_pressure_Pa * k_in, p.max_effort_rate,
+                      pump.port_relief_pressure_Pa * k_up, pump.port_relief_pressure_Pa * k_down);
+      s.effort[a] = e.effort;
+      s.saturated[a] = e.saturated;
+      // The valve's damping of a flow mismatch; none while the relief passes
+      // the flow (the actuator then gets what the column gives).
+      const double flow_velocity = e.saturated ? v_motor : dir * flow_speed;
+      actuator[a] = e.effort + p.hydraulic_damping * (flow_velocity - v_motor);
+      m.hydraulics_.load_pressure_Pa[a] =
+          std::abs(actuator[a]) / (actuator[a] >= 0 ? k_up : k_down);
+      transmitted[a] = p.compliance ? transmission_effort(a) : actuator[a];
       // Friction efforts grow with extension and load.
       FrictionParameters f = p.friction_law;
       const double scale = 1 + p.extension_friction_gain_per_m * extension +
@@ -312,7 +526,7 @@ void Twin::advance(long steps) {
       f.static_effort *= scale;
       f.coulomb_effort *= scale;
       static_limit[a] = f.static_effort;
-      const bool braked = p.brake && cq == 0;
+      const bool braked = p.brake && command[a] == 0;
       if (!braked && p.brake && s.stuck[a] && !p.friction) s.stuck[a] = false;  // brake released
       locks[a] = braked || (p.friction && s.stuck[a]);
       double force = transmitted[a] + m.external_[a] - p.link_damping * v;
@@ -321,19 +535,19 @@ void Twin::advance(long steps) {
     }
     m.apply_locks(locks);
     m.set_forces(axis_force);
-    m.model_.system().realize(m.state_, SimTK::Stage::Acceleration);
+    m.model_->system().realize(m.state_, SimTK::Stage::Acceleration);
     SimTK::Vector lock_forces;
-    m.model_.upd_matter().findMotionForces(m.state_, lock_forces);
+    m.model_->upd_matter().findMotionForces(m.state_, lock_forces);
     const SimTK::Vector& udot = m.state_.getUDot();
     // Break-away: a stuck axis slides once the effort it needs to stay still
     // exceeds the static friction (the brake holds whatever it takes).
     for (std::size_t a = 0; a < kTwinAxes; ++a) {
       const AxisParameters& p = parameters_.axes[a];
-      const bool braked = p.brake && drive_fraction(quantise_drive(m.command_[a])) == 0;
+      const bool braked = p.brake && command[a] == 0;
       if (!s.stuck[a] || braked) continue;
       double needed = 0;
       for (std::size_t j : m.axis_joints_[a]) {
-        needed = std::max(needed, std::abs(lock_forces[m.model_.mobility(j)]));
+        needed = std::max(needed, std::abs(lock_forces[m.model_->mobility(j)]));
       }
       if (needed > static_limit[a]) s.stuck[a] = false;
     }
@@ -342,22 +556,36 @@ void Twin::advance(long steps) {
       const AxisParameters& p = parameters_.axes[a];
       if (!p.compliance) continue;
       const double accel =
-          (s.effort[a] - p.motor_damping * s.motor_velocity[a] - transmitted[a]) / p.motor_inertia;
+          (actuator[a] - p.motor_damping * s.motor_velocity[a] - transmitted[a]) / p.motor_inertia;
       s.motor_velocity[a] += h * accel;
+      // Over-centre valve (on the cylinders): a load that drives the motion
+      // (the effort holds against it) is metered out and never runs ahead of the flow into
+      // the inlet; the valve's back pressure is the effort that brakes it.
+      const int dir = direction(command[a]);
+      if (p.actuator.kind == ActuatorParameters::Kind::kCylinder && dir != 0 &&
+          dir * actuator[a] < 0) {
+        const double limit = dir * m.hydraulics_.supply.sharing * demand[a].flow_m3_s /
+                             p.actuator.displacement(actuator_x[a], dir);
+        if (dir * (s.motor_velocity[a] - limit) > 0) {
+          s.effort[a] += p.motor_inertia * (limit - s.motor_velocity[a]) / h;
+          s.motor_velocity[a] = limit;
+        }
+      }
       s.motor_position[a] += h * s.motor_velocity[a];
     }
+    // Every mobility (joints and the cable's swing; u = qdot for all of
+    // them): u += h udot, then q += h u; locked joints stay still.
     SimTK::Vector& u = m.state_.updU();
+    for (int ui = 0; ui < u.size(); ++ui) u[ui] += h * udot[ui];
     for (std::size_t a = 0; a < kTwinAxes; ++a) {
-      for (std::size_t j : m.axis_joints_[a]) {
-        const SimTK::UIndex ui = m.model_.mobility(j);
-        u[ui] = m.locked_[a] ? 0.0 : u[ui] + h * udot[ui];
-      }
+      if (!m.locked_[a]) continue;
+      for (std::size_t j : m.axis_joints_[a]) u[m.model_->mobility(j)] = 0.0;
     }
     SimTK::Vector& q = m.state_.updQ();
-    for (std::size_t j = 0; j < nq; ++j) {
-      const auto& joint = m.model_.robot().joints[j];
-      const int qi = m.model_.joint_body(j).getFirstQIndex(m.state_);
-      const int ui = m.model_.mobility(j);
+    for (std::size_t j = 0; j < s.q.size(); ++j) {
+      const auto& joint = m.robot_.joints[j];
+      const int qi = m.model_->joint_body(j).getFirstQIndex(m.state_);
+      const int ui = m.model_->mobility(j);
       q[qi] += h * u[ui];
       if (joint.type == JointType::kRevolute || joint.type == JointType::kPrismatic) {
         if (q[qi] < joint.lower) {
@@ -368,6 +596,12 @@ void Twin::advance(long steps) {
           u[ui] = std::min(0.0, u[ui]);
         }
       }
+    }
+    if (const SimTK::MobilizedBody* swing = m.model_->swing_body()) {
+      const int qi = swing->getFirstQIndex(m.state_);
+      const int ui = swing->getFirstUIndex(m.state_);
+      q[qi] += h * u[ui];
+      q[qi + 1] += h * u[ui + 1];
     }
     for (std::size_t a = 0; a < kTwinAxes; ++a) {
       const AxisParameters& p = parameters_.axes[a];
@@ -389,19 +623,18 @@ void Twin::advance(long steps) {
       if (p.friction && !s.stuck[a] && old_velocity[a] != 0 && old_velocity[a] * v_now <= 0) {
         s.stuck[a] = true;
       }
-      const double cq = drive_fraction(quantise_drive(m.command_[a]));
-      if (std::abs(cq) > 0.05 && std::abs(v_now) < 0.02 * std::abs(cq) * p.max_speed) {
+      // Stall: commanded but slower than 2 % of the valve's speed.
+      const int dir = direction(command[a]);
+      const double valve_speed =
+          dir == 0 ? 0.0 : demand[a].flow_m3_s / p.actuator.displacement(actuator_x[a], dir);
+      if (std::abs(command[a]) > 0.05 && std::abs(v_now) < 0.02 * valve_speed) {
         s.stall_time_s[a] += h;
       } else {
         s.stall_time_s[a] = 0;
       }
     }
     s.time_s += h;
-    for (std::size_t j = 0; j < nq; ++j) {
-      s.q[j] = m.model_.joint_position(m.state_, j);
-      s.u[j] = m.model_.joint_velocity(m.state_, j);
-      if (!std::isfinite(s.q[j]) || !std::isfinite(s.u[j])) s.fault = true;
-    }
+    if (!m.read(s)) s.fault = true;
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -29,6 +30,23 @@ class Reader {
     if (!std::isfinite(v)) fail(n, "'" + key + "' must be finite");
     return v;
   }
+  /// The entry `key` of map `m`, a positive number.
+  double positive(const YAML::Node& m, const std::string& key) const {
+    if (!m[key]) fail(m, "'" + key + "' is missing");
+    const double v = number(m[key], key);
+    if (!(v > 0)) fail(m[key], "'" + key + "' must be > 0");
+    return v;
+  }
+  /// Fail on a key of map `m` that is not in `valid`, listing them.
+  void only(const YAML::Node& m, const std::vector<std::string>& valid) const {
+    for (const auto& entry : m) {
+      const std::string key = entry.first.as<std::string>();
+      if (std::find(valid.begin(), valid.end(), key) != valid.end()) continue;
+      std::string list;
+      for (const std::string& v : valid) list += (list.empty() ? "" : ", ") + v;
+      fail(entry.first, "unknown key '" + key + "' (valid: " + list + ")");
+    }
+  }
   bool flag(const YAML::Node& n, const std::string& key) const {
     try {
       return n.as<bool>();
@@ -40,6 +58,106 @@ class Reader {
  private:
   std::filesystem::path file_;
 };
+
+PumpParameters read_pump(const Reader& r, const YAML::Node& root) {
+  const YAML::Node h = root["hydraulics"];
+  if (!h || !h.IsMap()) r.fail(root, "'hydraulics' must describe the pump (a map)");
+  r.only(h, {"pump_max_flow_m3_s", "margin_pressure_Pa", "relief_pressure_Pa", "power_limit_W",
+             "overrunning_pressure_Pa", "port_relief_pressure_Pa"});
+  PumpParameters p;
+  p.max_flow_m3_s = r.positive(h, "pump_max_flow_m3_s");
+  p.margin_pressure_Pa = r.positive(h, "margin_pressure_Pa");
+  p.relief_pressure_Pa = r.positive(h, "relief_pressure_Pa");
+  p.power_limit_W = r.positive(h, "power_limit_W");
+  p.overrunning_pressure_Pa = r.positive(h, "overrunning_pressure_Pa");
+  p.port_relief_pressure_Pa = r.positive(h, "port_relief_pressure_Pa");
+  if (p.port_relief_pressure_Pa < p.relief_pressure_Pa) {
+    r.fail(h["port_relief_pressure_Pa"], "port_relief_pressure_Pa must be >= relief_pressure_Pa");
+  }
+  if (p.margin_pressure_Pa >= p.relief_pressure_Pa) {
+    r.fail(h["margin_pressure_Pa"], "margin_pressure_Pa must be below relief_pressure_Pa");
+  }
+  return p;
+}
+
+PayloadParameters read_payload(const Reader& r, const YAML::Node& n) {
+  if (!n.IsMap()) r.fail(n, "'payload' must be a map");
+  r.only(n, {"link", "hook_to_panel_centre_m", "panel_size_m", "sway_damping_ratio"});
+  PayloadParameters p;
+  if (!n["link"]) r.fail(n, "'payload' needs 'link', the hook's URDF link");
+  p.link = n["link"].as<std::string>();
+  if (n["hook_to_panel_centre_m"]) {
+    p.hook_to_panel_centre_m = r.number(n["hook_to_panel_centre_m"], "hook_to_panel_centre_m");
+  }
+  if (const YAML::Node size = n["panel_size_m"]) {
+    if (!size.IsSequence() || size.size() != 3) r.fail(size, "'panel_size_m' must be [x, y, z]");
+    for (std::size_t i = 0; i < 3; ++i) {
+      p.panel_size_m[i] = r.number(size[i], "panel_size_m");
+      if (!(p.panel_size_m[i] > 0)) r.fail(size[i], "'panel_size_m' entries must be > 0");
+    }
+  }
+  if (n["sway_damping_ratio"]) {
+    p.sway_damping_ratio = r.number(n["sway_damping_ratio"], "sway_damping_ratio");
+    if (p.sway_damping_ratio < 0 || p.sway_damping_ratio >= 1)
+      r.fail(n["sway_damping_ratio"], "'sway_damping_ratio' must be in [0, 1)");
+  }
+  return p;
+}
+
+/// The actuator keys of one axis (the rest of its keys are read by the caller).
+ActuatorParameters read_actuator(const Reader& r, const YAML::Node& a, const std::string& axis,
+                                 bool revolute) {
+  ActuatorParameters p;
+  const YAML::Node kind = a["actuator"];
+  const std::string k = kind ? kind.as<std::string>() : "";
+  if (k == "cylinder") {
+    p.kind = ActuatorParameters::Kind::kCylinder;
+  } else if (k == "motor") {
+    p.kind = ActuatorParameters::Kind::kMotor;
+  } else {
+    r.fail(kind ? kind : a, "axis '" + axis + "': 'actuator' must be cylinder or motor");
+  }
+  p.valve_flow_m3_s = r.positive(a, "valve_flow_m3_s");
+  if (p.kind == ActuatorParameters::Kind::kMotor) {
+    p.motor_displacement = r.positive(
+        a, revolute ? "hydraulic_motor_displacement_m3_rad" : "hydraulic_motor_displacement_m3_m");
+    return p;
+  }
+  constexpr double kPi = 3.14159265358979323846;
+  double count = 1;
+  if (a["cylinder_count"]) count = r.positive(a, "cylinder_count");
+  const double bore = r.positive(a, "cylinder_bore_diameter_m");
+  const double rod = r.positive(a, "cylinder_rod_diameter_m");
+  if (rod >= bore) {
+    r.fail(a["cylinder_rod_diameter_m"],
+           "axis '" + axis + "': the rod must be thinner than the bore");
+  }
+  p.bore_area_m2 = count * kPi / 4 * bore * bore;
+  p.annulus_area_m2 = count * kPi / 4 * (bore * bore - rod * rod);
+  if (revolute) {
+    p.pin_triangle = true;
+    p.base_pin_distance_m = r.positive(a, "cylinder_base_pin_distance_m");
+    p.rod_pin_distance_m = r.positive(a, "cylinder_rod_pin_distance_m");
+    if (!a["cylinder_angle_at_zero_rad"]) r.fail(a, "'cylinder_angle_at_zero_rad' is missing");
+    p.angle_at_zero_rad = r.number(a["cylinder_angle_at_zero_rad"], "cylinder_angle_at_zero_rad");
+  } else if (a["cylinder_motion_ratio"]) {
+    p.motion_ratio = r.positive(a, "cylinder_motion_ratio");
+  }
+  return p;
+}
+
+/// Keys read_actuator consumes.
+const std::vector<std::string> kActuatorKeys{"actuator",
+                                             "valve_flow_m3_s",
+                                             "hydraulic_motor_displacement_m3_rad",
+                                             "hydraulic_motor_displacement_m3_m",
+                                             "cylinder_count",
+                                             "cylinder_bore_diameter_m",
+                                             "cylinder_rod_diameter_m",
+                                             "cylinder_base_pin_distance_m",
+                                             "cylinder_rod_pin_distance_m",
+                                             "cylinder_angle_at_zero_rad",
+                                             "cylinder_motion_ratio"};
 
 }  // namespace
 
@@ -56,15 +174,8 @@ TwinParameters load_twin_parameters(
   }
   const Reader r(file);
   TwinParameters t;
-  for (const auto& entry : root) {
-    const std::string key = entry.first.as<std::string>();
-    if (key != "physics_step_s" && key != "payload_link" && key != "axes" &&
-        key != "section_coupling_stiffness_N_m" && key != "section_coupling_damping_Ns_m") {
-      r.fail(entry.first, "unknown key '" + key +
-                              "' (valid: axes, payload_link, physics_step_s, "
-                              "section_coupling_stiffness_N_m, section_coupling_damping_Ns_m)");
-    }
-  }
+  r.only(root, {"physics_step_s", "section_coupling_stiffness_N_m", "section_coupling_damping_Ns_m",
+                "hydraulics", "payload", "axes"});
   if (root["physics_step_s"]) t.physics_step_s = r.number(root["physics_step_s"], "physics_step_s");
   if (!(t.physics_step_s > 0)) r.fail(root["physics_step_s"], "physics_step_s must be > 0");
   if (root["section_coupling_stiffness_N_m"]) {
@@ -75,7 +186,8 @@ TwinParameters load_twin_parameters(
     t.section_coupling_damping =
         r.number(root["section_coupling_damping_Ns_m"], "section_coupling_damping_Ns_m");
   }
-  if (root["payload_link"]) t.payload_link = root["payload_link"].as<std::string>();
+  t.pump = read_pump(r, root);
+  if (const YAML::Node payload = root["payload"]) t.payload = read_payload(r, payload);
   const YAML::Node axes = root["axes"];
   if (!axes || !axes.IsMap()) r.fail(root, "'axes' must map axis names to their parameters");
   for (const auto& entry : axes) {
@@ -106,10 +218,9 @@ TwinParameters load_twin_parameters(
     // Unit suffixes by quantity, for this axis kind.
     const bool rev = p.revolute;
     const std::map<std::string, std::pair<double*, std::string>> reals{
-        {"max_speed", {&p.max_speed, rev ? "rad_s" : "m_s"}},
-        {"max_effort", {&p.max_effort, rev ? "Nm" : "N"}},
         {"max_effort_rate", {&p.max_effort_rate, rev ? "Nm_s" : "N_s"}},
         {"hydraulic_stiffness", {&p.hydraulic_stiffness, rev ? "Nm_rad" : "N_m"}},
+        {"hydraulic_damping", {&p.hydraulic_damping, rev ? "Nms_rad" : "Ns_m"}},
         {"motor_inertia", {&p.motor_inertia, rev ? "kgm2" : "kg"}},
         {"motor_damping", {&p.motor_damping, rev ? "Nms_rad" : "Ns_m"}},
         {"stiffness", {&p.stiffness, rev ? "Nm_rad" : "N_m"}},
@@ -134,7 +245,9 @@ TwinParameters load_twin_parameters(
                                        {"encoder_single_turn", &p.encoder.single_turn}};
     for (const auto& e : a) {
       const std::string key = e.first.as<std::string>();
-      if (key == "joints") continue;
+      if (key == "joints" ||
+          std::find(kActuatorKeys.begin(), kActuatorKeys.end(), key) != kActuatorKeys.end())
+        continue;
       if (auto f = flags.find(key); f != flags.end()) {
         *f->second = r.flag(e.second, key);
         continue;
@@ -160,8 +273,7 @@ TwinParameters load_twin_parameters(
       }
       if (!found) r.fail(e.first, "unknown key '" + key + "' for axis '" + name + "'");
     }
-    if (p.max_speed <= 0 || p.max_effort <= 0)
-      r.fail(a, "axis '" + name + "' needs max_speed and max_effort > 0");
+    p.actuator = read_actuator(r, a, name, rev);
     for (const auto& [base, target] : reals) {
       if (*target.first < 0) r.fail(a, "axis '" + name + "': " + base + " must be >= 0");
     }

@@ -109,10 +109,18 @@ TEST(TelehandlerCanFmu, HasEveryVariableOfTheTwinUnchanged) {
       read_model_description(std::string(TELECOSIM_TELEHANDLER_TWIN_DIR) + "/modelDescription.xml");
   const auto can =
       read_model_description(std::string(TELECOSIM_TELEHANDLER_CAN_DIR) + "/modelDescription.xml");
-  // Every twin variable but its model files and enable_* switches.
+  // Every twin variable but its model files, enable_* switches and what
+  // only a model can observe (the hydraulic circuit, the swinging payload).
+  auto twin_only = [](const std::string& n) {
+    for (const char* prefix : {"enable_", "pump_", "flow_sharing", "load_pressure.",
+                               "payload_position.", "payload_sway_", "joint.payload_swing_"}) {
+      if (n.rfind(prefix, 0) == 0) return true;
+    }
+    return n.find("_file") != std::string::npos;
+  };
   int checked = 0;
   for (const auto& v : twin.variables) {
-    if (v.name.rfind("enable_", 0) == 0 || v.name.find("_file") != std::string::npos) continue;
+    if (twin_only(v.name)) continue;
     const auto* c = can.find(v.name);
     ASSERT_NE(c, nullptr) << v.name;
     EXPECT_EQ(c->value_reference, v.value_reference) << v.name;

@@ -6,27 +6,23 @@
 
 #include <cmath>
 
+#include "twin_test_util.hpp"
+
 namespace telecosim::plant {
 namespace {
 
-enum Axis : std::size_t { kSlew, kLuff, kExtension, kFork, kBasket, kCrane, kWinch };
-
-RobotDescription urdf() { return load_urdf(TELECOSIM_TELEHANDLER_URDF); }
-
-TwinParameters parameters() {
-  const RobotDescription r = urdf();
-  return load_twin_parameters(TELECOSIM_TELEHANDLER_PARAMETERS, [&](const std::string& joint) {
-    const auto j = r.find_joint(joint);
-    if (!j) throw std::runtime_error("no joint '" + joint + "'");
-    return r.joints[*j].type != JointType::kPrismatic;
-  });
-}
+using namespace test;
 
 /// Inertia of the links distal to the slew joint about its (vertical) axis,
-/// by the parallel-axis theorem from the URDF, at every joint = 0.
+/// by the parallel-axis theorem from the URDF, at every joint = 0. The hook
+/// hangs on the cable's swing joint: for an instantaneous push its centre
+/// moves with the cable top only through the reduced mass
+/// m I_c / (I_c + m l^2) of a compound pendulum (I_c about its centre, l
+/// below the pivot), while it turns with the turret about the vertical.
 double slew_inertia_by_hand(const RobotDescription& r) {
   const auto poses = r.link_poses(std::vector<double>(r.joints.size(), 0.0));
   const JointDescription& slew = r.joints[*r.find_joint("base_to_cylinder_joint")];
+  const JointDescription& cable = r.joints[*r.find_joint("winch_link_to_basket_crane_link")];
   const Eigen::Vector3d axis = (poses[slew.parent_link] * slew.X_PJ).linear() * slew.axis_J;
   const Eigen::Vector3d pivot = (poses[slew.parent_link] * slew.X_PJ).translation();
   double J = 0;
@@ -35,7 +31,18 @@ double slew_inertia_by_hand(const RobotDescription& r) {
     const Eigen::Matrix3d R = poses[l].linear();
     const Eigen::Vector3d c = poses[l] * link.p_LoLcm_L - pivot;
     const Eigen::Vector3d d = c - c.dot(axis) * axis;  // distance from the axis
-    J += axis.dot(R * link.I_Lcm_L * R.transpose() * axis) + link.mass_kg * d.squaredNorm();
+    double mass = link.mass_kg;
+    if (l == cable.child_link) {
+      // The hook's centre hangs straight below the cable top here (the
+      // joints at 0 keep the jib level); the turret pushes it tangentially,
+      // swinging it about the horizontal radial axis.
+      const Eigen::Vector3d top = (poses[cable.parent_link] * cable.X_PJ).translation() - pivot;
+      const Eigen::Vector3d radial = (top - top.dot(axis) * axis).normalized();
+      const double I_c = radial.dot(R * link.I_Lcm_L * R.transpose() * radial);
+      const double depth = (top - c).dot(axis);
+      mass = link.mass_kg * I_c / (I_c + link.mass_kg * depth * depth);
+    }
+    J += axis.dot(R * link.I_Lcm_L * R.transpose() * axis) + mass * d.squaredNorm();
   }
   return J;
 }
@@ -60,14 +67,11 @@ TEST(Twin, HoldingEffortsMatchTheStaticsOfTheMultibodyModel) {
   twin.set_configuration({0, 0.5, 4.0, 0, 0, 0, 2.0}, 500.0);
   const auto loaded = twin.holding_efforts();
   EXPECT_GT(empty[kLuff], 0);
-  // The winch carries the panel's weight along its cable axis, a_W from the
-  // URDF transforms: holding = -(m g) . a_W = m g a_z (g = -9.80665 z).
-  const RobotDescription& r = twin.robot();
-  std::vector<double> q = twin.state().q;
-  const auto poses = r.link_poses(q);
-  const JointDescription& winch = r.joints[*r.find_joint("winch_link_to_basket_crane_link")];
-  const Eigen::Vector3d a_W = (poses[winch.parent_link] * winch.X_PJ).linear() * winch.axis_J;
-  EXPECT_NEAR(loaded[kWinch] - empty[kWinch], 500 * 9.80665 * a_W.z(), 1e-6);
+  // The cable hangs vertically (its swing settles it so), so the winch
+  // carries the panel's whole weight: holding = m g a_z with a_z = -1.
+  EXPECT_NEAR(loaded[kWinch] - empty[kWinch], -500 * 9.80665, 1e-6);
+  EXPECT_NEAR(twin.state().q[*twin.robot().find_joint("winch_link_to_basket_crane_link")], 2.0,
+              1e-12);
   EXPECT_GT(loaded[kLuff], empty[kLuff]);
 }
 
@@ -78,7 +82,7 @@ TEST(Twin, FreeMotionConservesEnergyToIntegratorTolerance) {
     p.section_coupling_damping = 0;
     for (AxisParameters& a : p.axes) {
       a.friction = a.backlash = false;  // the crane keeps its brake: a lock does no work
-      a.motor_damping = a.link_damping = a.hydraulic_stiffness = 0;
+      a.motor_damping = a.link_damping = a.hydraulic_stiffness = a.hydraulic_damping = 0;
     }
     Twin twin(urdf(), p);
     twin.set_configuration({0.2, 0.6, 3.0, 0.0, 0.0, 0.0, 2.0}, 0.0);
@@ -106,7 +110,7 @@ TEST(Twin, TwoInertiaNaturalFrequency) {
   TwinParameters p = parameters();
   AxisParameters& slew = p.axes[kSlew];
   slew.friction = slew.backlash = false;
-  slew.motor_damping = slew.link_damping = slew.hydraulic_stiffness = 0;
+  slew.motor_damping = slew.link_damping = slew.hydraulic_stiffness = slew.hydraulic_damping = 0;
   Twin twin(urdf(), p);
   twin.set_configuration({}, 0.0);
   TwinState s = twin.state();
@@ -143,7 +147,7 @@ TEST(Twin, BacklashLinkStillInTheGapThenEq1AtReengagement) {
     slew.friction = false;
     slew.backlash = true;
     slew.restitution = eps;
-    slew.motor_damping = slew.link_damping = slew.hydraulic_stiffness = 0;
+    slew.motor_damping = slew.link_damping = slew.hydraulic_stiffness = slew.hydraulic_damping = 0;
     Twin twin(urdf(), p);
     twin.set_configuration({}, 0.0);
     TwinState s = twin.state();
@@ -176,7 +180,7 @@ TwinParameters friction_only() {
   TwinParameters p = parameters();
   AxisParameters& slew = p.axes[kSlew];
   slew.compliance = slew.backlash = false;
-  slew.hydraulic_stiffness = 0;
+  slew.hydraulic_stiffness = slew.hydraulic_damping = 0;
   slew.link_damping = 0;
   return p;
 }
@@ -219,22 +223,29 @@ TEST(Twin, SteadySlidingMatchesEq3) {
   }
 }
 
-TEST(Twin, EffortNeverExceedsItsLimitNorItsRate) {
+TEST(Twin, EffortStopsAtReliefAndNeverExceedsItsRate) {
   Twin twin(urdf(), parameters());
   twin.set_configuration({0, 1.39, 0, 0, 0, 0, 0}, 0.0);
   twin.set_command(kLuff, 1.0);  // drive the boom into its upper stop
   const AxisParameters& luff = twin.parameters().axes[kLuff];
+  const PumpParameters& pump = twin.parameters().pump;
   double previous = twin.effort(kLuff);
   bool saturated = false;
   for (int k = 0; k < 3000; ++k) {
     twin.advance(1);
     const double e = twin.effort(kLuff);
-    ASSERT_LE(std::abs(e), luff.max_effort);
+    const double k_up = luff.actuator.displacement(twin.actuator_position(kLuff), 1);
+    ASSERT_LE(e, pump.port_relief_pressure_Pa * k_up);
     ASSERT_LE(std::abs(e - previous),
               luff.max_effort_rate * twin.parameters().physics_step_s * (1 + 1e-12));
     previous = e;
     saturated = saturated || twin.saturated(kLuff);
   }
+  // Against the stop the pump builds the bore pressure up to relief (the
+  // boom's rebound from the stop may compress the oil a little beyond it).
+  const double k_up = luff.actuator.displacement(twin.actuator_position(kLuff), 1);
+  EXPECT_GE(twin.effort(kLuff), pump.relief_pressure_Pa * k_up * (1 - 1e-12));
+  EXPECT_GE(twin.hydraulics().load_pressure_Pa[kLuff], pump.relief_pressure_Pa * (1 - 1e-12));
   EXPECT_TRUE(saturated);
   EXPECT_TRUE(twin.stalled(kLuff));
 }

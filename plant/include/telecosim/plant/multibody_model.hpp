@@ -21,6 +21,7 @@
 #include <Simbody.h>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,13 +29,29 @@
 
 namespace telecosim::plant {
 
+/// A hanging load: a cable that swings about the top of a prismatic joint
+/// (the winch) and a body welded to the hook at its end.
+struct HangingLoad {
+  /// The prismatic joint whose travel is the cable length. A Universal
+  /// mobilizer (rotation about x, then about the new y, of the joint frame
+  /// turned so that its -z is the joint axis) carries a massless cable frame
+  /// at the joint's origin; the joint slides along that frame's -z. At zero
+  /// swing the model is the URDF's.
+  std::size_t cable_joint = 0;
+  /// Welded to the joint's child link (the hook); mass 0 = none.
+  SimTK::MassProperties payload_M_Hook{0, SimTK::Vec3(0), SimTK::Inertia(0)};
+};
+
 class MultibodyModel {
  public:
   /// @param g_W gravity in the world (root) frame [m/s^2].
   /// @param coupled_joints groups of joints that move together: for each
   ///   group, constraints q_k = q_first (CoordinateCoupler) for the others.
+  /// @param load optional swinging cable and payload (HangingLoad).
+  /// @throws std::invalid_argument if the load's joint is not prismatic.
   explicit MultibodyModel(RobotDescription robot, const SimTK::Vec3& g_W = {0, 0, -9.80665},
-                          const std::vector<std::vector<std::size_t>>& coupled_joints = {});
+                          const std::vector<std::vector<std::size_t>>& coupled_joints = {},
+                          const std::optional<HangingLoad>& load = std::nullopt);
   MultibodyModel(const MultibodyModel&) = delete;
   MultibodyModel& operator=(const MultibodyModel&) = delete;
 
@@ -79,6 +96,16 @@ class MultibodyModel {
   /// Map a per-joint vector (URDF joint order) to Simbody mobility order.
   [[nodiscard]] SimTK::UIndex mobility(std::size_t joint) const { return joint_u_[joint]; }
 
+  /// The cable's swing mobilizer (two angles, u = qdot) if there is a
+  /// HangingLoad; its frame F is fixed on the cable joint's parent.
+  [[nodiscard]] const SimTK::MobilizedBody* swing_body() const {
+    return swing_.isValid() ? &matter_.getMobilizedBody(swing_) : nullptr;
+  }
+  /// The payload body welded to the hook, if it has mass.
+  [[nodiscard]] const SimTK::MobilizedBody* payload_body() const {
+    return payload_.isValid() ? &matter_.getMobilizedBody(payload_) : nullptr;
+  }
+
  private:
   RobotDescription robot_;
   SimTK::Vec3 g_W_;
@@ -88,6 +115,8 @@ class MultibodyModel {
   std::vector<SimTK::MobilizedBodyIndex> link_bodies_;
   std::vector<SimTK::MobilizedBodyIndex> joint_bodies_;
   std::vector<SimTK::UIndex> joint_u_;
+  SimTK::MobilizedBodyIndex swing_;
+  SimTK::MobilizedBodyIndex payload_;
   std::unique_ptr<SimTK::Force::DiscreteForces> discrete_;
 };
 

@@ -6,9 +6,11 @@
 ///
 /// Per axis (units of the axis; docs/twin.md has the equations):
 ///   drive command c in [-1, 1] -> int8 drive vector -> c_q = k/127
-///   velocity demand        v_d = c_q v_max
+///   valve flow             Q = |c_q| Q_valve x the supply's sharing factor
+///                          (one load-sensing pump for all axes, hydraulics.hpp)
+///   speed from the flow    v_d = Q / displacement(q_m, direction)
 ///   hydraulic effort       d tau/dt = sat(beta (v_d - v_m); +-r_max)   (4b)
-///                          tau = sat(tau; +-tau_max)                   (4a)
+///                          bounded by relief pressure x displacement     (4a)
 ///   motor side             J_m dv_m/dt = tau - B_m v_m - tau_t         (2)
 ///   transmission           tau_t = K_m dz(q_m - q; delta_b)            (2, dead zone)
 ///   re-engagement          velocities jump by Newton's law, eq. 1
@@ -16,6 +18,10 @@
 ///                          f the Stribeck friction of eq. 3 with a true
 ///                          stiction region (the joint is locked while the
 ///                          effort it needs to stay still is below tau_s)
+/// The payload: the hook and the panel welded to it swing on the winch
+/// cable (two angles about the cable's top, MultibodyModel's HangingLoad);
+/// a change of payload mass rebuilds the Simbody system with the panel's
+/// mass and inertia, keeping the state.
 /// Integration: fixed physics step h (physics_step_s) by semi-implicit Euler
 /// on the whole state; Simbody computes the constrained accelerations. All
 /// of the twin's memory is in TwinState, so save/restore is exact.
@@ -26,6 +32,7 @@
 #include <memory>
 #include <vector>
 
+#include "telecosim/plant/hydraulics.hpp"
 #include "telecosim/plant/robot_description.hpp"
 #include "telecosim/plant/twin_parameters.hpp"
 
@@ -35,8 +42,10 @@ inline constexpr std::size_t kTwinAxes = 7;
 
 /// Everything that evolves; a plain vector of numbers for FMU state.
 struct TwinState {
-  std::vector<double> q;  ///< URDF joint positions
-  std::vector<double> u;  ///< URDF joint velocities
+  std::vector<double> q;            ///< URDF joint positions
+  std::vector<double> u;            ///< URDF joint velocities
+  std::array<double, 2> swing_q{};  ///< cable swing angles (about x, then the new y) [rad]
+  std::array<double, 2> swing_u{};  ///< their rates [rad/s]
   std::array<double, kTwinAxes> motor_position{};
   std::array<double, kTwinAxes> motor_velocity{};
   std::array<double, kTwinAxes> effort{};  ///< hydraulic effort tau
@@ -46,6 +55,22 @@ struct TwinState {
   std::array<bool, kTwinAxes> saturated{};
   double time_s = 0;
   bool fault = false;
+};
+
+/// What the hydraulic circuit did in the last physics step.
+struct HydraulicReport {
+  SupplyState supply;
+  /// Pressure in the chamber (or motor port) carrying each axis's effort [Pa].
+  std::array<double, kTwinAxes> load_pressure_Pa{};
+};
+
+/// Where the payload hangs.
+struct PayloadReport {
+  std::array<double, 3> p_WPanel_W{};  ///< panel centre (or where it would be) [m]
+  /// Tilt of the cable from the vertical along and across the jib (the
+  /// horizontal projection of the cable top frame's x) [rad].
+  double sway_along_jib_rad = 0;
+  double sway_across_jib_rad = 0;
 };
 
 class Twin {
@@ -89,6 +114,13 @@ class Twin {
   [[nodiscard]] double mechanical_energy() const;
   /// Effective inertia of the links seen by an axis at the current state.
   [[nodiscard]] double link_inertia(std::size_t axis) const;
+  [[nodiscard]] const HydraulicReport& hydraulics() const;
+  [[nodiscard]] PayloadReport payload() const;
+  /// Whether the model has a swinging cable (a payload link is configured).
+  [[nodiscard]] bool has_cable() const;
+  /// Position the actuator geometry is evaluated at: the motor side of a
+  /// compliant axis, the link otherwise.
+  [[nodiscard]] double actuator_position(std::size_t axis) const;
   /// Holding effort of each axis against gravity (and payload) at rest.
   [[nodiscard]] std::array<double, kTwinAxes> holding_efforts() const;
 

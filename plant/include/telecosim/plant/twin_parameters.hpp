@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "telecosim/plant/hydraulics.hpp"
 #include "telecosim/plant/joint_laws.hpp"
 
 namespace telecosim::plant {
@@ -20,11 +21,16 @@ struct AxisParameters {
   std::string name;
   std::vector<std::string> joints;
   bool revolute = true;
-  // Hydraulic actuator: valve -> velocity demand -> effort (eq. 4).
-  double max_speed = 0;            ///< speed demanded at full valve
-  double max_effort = 0;           ///< tau_max, eq. 4a
-  double max_effort_rate = 0;      ///< r_max, eq. 4b (0 = no limit)
-  double hydraulic_stiffness = 0;  ///< beta: d tau/dt = beta (v_demand - v_motor)
+  // Hydraulic actuator: valve flow -> speed demand, pressure -> effort; its
+  // relief bounds the effort (eq. 4a), flows bound how fast it builds (4b).
+  ActuatorParameters actuator;
+  double max_effort_rate = 0;      ///< r_max, eq. 4b on top of the circuit (0 = no limit)
+  double hydraulic_stiffness = 0;  ///< beta: d tau/dt = beta (v_flow - v_motor)
+  /// B_h: the valve and compensator resist a mismatch between the granted
+  /// flow's speed and the actuator's, B_h (v_flow - v_motor) on top of the
+  /// column's effort. It damps the oil column's mode and costs nothing at
+  /// steady speed (where the two agree).
+  double hydraulic_damping = 0;
   // Two-inertia compliance, eq. 2.
   bool compliance = true;
   double motor_inertia = 1;  ///< J_m
@@ -44,13 +50,28 @@ struct AxisParameters {
   EncoderModel encoder;
 };
 
+/// The panel on the hook and the cable it swings on.
+struct PayloadParameters {
+  /// The hook: the child link of the winch's prismatic joint. The cable
+  /// swings about the top of that joint (two angles, a Universal mobilizer
+  /// inserted before it); empty = no hook, no payload body.
+  std::string link;
+  /// Panel (a uniform box; its mass is the FMU input payload_mass_kg) with
+  /// its centre this far below the hook frame along the cable.
+  double hook_to_panel_centre_m = 0.8;
+  std::array<double, 3> panel_size_m{6.0, 1.2, 0.1};  ///< along the hook's x, y, z
+  /// Damping ratio of the small swing about each cable axis (air, cable).
+  double sway_damping_ratio = 0.02;
+};
+
 struct TwinParameters {
   double physics_step_s = 1e-3;
   /// Spring-damper that keeps the sections of a multi-joint axis (the
   /// telescope) moving together: q_k - q_first is pulled to 0 [N/m, N.s/m].
   double section_coupling_stiffness = 1e8;
   double section_coupling_damping = 2e5;
-  std::string payload_link;
+  PumpParameters pump;
+  PayloadParameters payload;
   std::vector<AxisParameters> axes;  ///< in the order of kAxes (controller/axes.hpp)
 };
 
@@ -61,8 +82,9 @@ struct TwinParameters {
 /// @param joint_is_revolute maps a URDF joint name to its kind; throws for an
 ///        unknown joint.
 /// @throws std::runtime_error naming the file, line and key: unknown key,
-///         wrong unit for the axis kind, missing axis, negative value,
-///         restitution outside [0, 1], tau_c > tau_s.
+///         wrong unit for the axis kind, missing axis or hydraulics entry,
+///         negative value, restitution outside [0, 1], tau_c > tau_s, a rod
+///         not thinner than its bore, port relief below the main relief.
 [[nodiscard]] TwinParameters load_twin_parameters(
     const std::filesystem::path& file,
     const std::function<bool(const std::string& joint)>& joint_is_revolute);

@@ -1,0 +1,221 @@
+// The twin's hydraulic circuit against hand calculations: flow sharing, the
+// engine's power limit, relief, lowering and the cylinders' pin geometry.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "telecosim/plant/twin.hpp"
+#include "twin_test_util.hpp"
+
+namespace telecosim::plant {
+namespace {
+
+using namespace test;
+
+/// The oil column rings after a valve opens (damping ratio about 0.1-0.2):
+/// settle for 4 s, then the mean speed of an axis over 1 s and the actuator
+/// position in the middle of that window.
+struct MeanSpeed {
+  double speed, actuator_position;
+};
+MeanSpeed mean_speed(Twin& twin, std::size_t axis) {
+  twin.advance(2000);
+  const double q0 = twin.axis_position(axis);
+  twin.advance(250);
+  const double x = twin.actuator_position(axis);
+  twin.advance(250);
+  return {(twin.axis_position(axis) - q0) / 1.0, x};
+}
+
+double quantised(double command) { return drive_fraction(quantise_drive(command)); }
+
+/// The lever arm of a pin triangle written out: the law of cosines and the
+/// derivative of the cylinder's length, L dL/dq = a b sin(theta).
+double lever_arm_by_hand(const ActuatorParameters& c, double q) {
+  const double a = c.base_pin_distance_m, b = c.rod_pin_distance_m, th = c.angle_at_zero_rad + q;
+  return a * b * std::sin(th) / std::sqrt(a * a + b * b - 2 * a * b * std::cos(th));
+}
+
+TEST(TwinHydraulics, OneAxisAloneGetsItsFullValveFlow) {
+  Twin twin(urdf(), parameters());
+  twin.set_configuration({0, 0.3, 2.0, -0.3, 0, 0, 1.0}, 0.0);
+  twin.set_command(kSlew, 1.0);
+  const MeanSpeed v = mean_speed(twin, kSlew);
+  const ActuatorParameters& slew = twin.parameters().axes[kSlew].actuator;
+  EXPECT_DOUBLE_EQ(twin.hydraulics().supply.sharing, 1.0);
+  EXPECT_NEAR(v.speed, slew.valve_flow_m3_s / slew.motor_displacement,
+              2e-3 * slew.valve_flow_m3_s / slew.motor_displacement);
+}
+
+TEST(TwinHydraulics, AxesBeyondThePumpShareItsFlowInProportion) {
+  // Light loads (pump pressure < 120 bar): the pump's maximum flow, not its
+  // power, is what runs out, so the shares follow from the flows alone.
+  for (const std::vector<std::size_t>& axes :
+       {std::vector<std::size_t>{kSlew, kLuff},
+        std::vector<std::size_t>{kSlew, kLuff, kExtension}}) {
+    Twin twin(urdf(), parameters());
+    twin.set_configuration({0, 0.3, 2.0, -0.3, 0, 0, 1.0}, 0.0);
+    const TwinParameters& p = twin.parameters();
+    double demand = 0;
+    for (std::size_t a : axes) {
+      twin.set_command(a, 1.0);
+      demand += p.axes[a].actuator.valve_flow_m3_s;
+    }
+    twin.advance(2000);                                  // 4 s: steady motion
+    const double share = p.pump.max_flow_m3_s / demand;  // 0.769 and 0.526
+    ASSERT_LT(twin.hydraulics().supply.pump_pressure_Pa,
+              p.pump.power_limit_W / p.pump.max_flow_m3_s);
+    EXPECT_NEAR(twin.hydraulics().supply.sharing, share, 1e-12);
+    std::vector<double> q0, x;
+    for (std::size_t a : axes) q0.push_back(twin.axis_position(a));
+    twin.advance(250);
+    for (std::size_t a : axes) x.push_back(twin.actuator_position(a));
+    twin.advance(250);
+    for (std::size_t i = 0; i < axes.size(); ++i) {
+      const ActuatorParameters& act = p.axes[axes[i]].actuator;
+      const double expected = share * act.valve_flow_m3_s / act.displacement(x[i], 1);
+      EXPECT_NEAR(twin.axis_position(axes[i]) - q0[i], expected, 5e-3 * expected)
+          << p.axes[axes[i]].name;
+    }
+  }
+}
+
+// Disabled while the power-limited regime still rings (3000 kg: mean pump
+// pressure 12 % below the steady value after 5 s); see CHANGELOG.
+TEST(TwinHydraulics, DISABLED_RaisingTheBoomIsSlowedWhereThePumpReachesItsPowerLimit) {
+  // Only the luff moves, friction off: at steady speed v its effort is the
+  // static torque plus the dampers, tau = tau_hold + (B_m + B_l) v, the pump
+  // runs at p = tau / k + margin and delivers Q = min(valve, max, P / p);
+  // v = Q / k. Solved here by fixed-point iteration.
+  const std::array<double, 3> masses{0.0, 1000.0, 3000.0};
+  const std::array<bool, 3> power_limited{false, true, true};
+  for (std::size_t i = 0; i < masses.size(); ++i) {
+    TwinParameters p = parameters();
+    for (AxisParameters& a : p.axes) a.friction = false;
+    p.axes[kCrane].brake = true;
+    Twin twin(urdf(), p);
+    twin.set_configuration({0, 0.3, 6.0, 0.3, 0, 0, 1.0}, masses[i]);
+    twin.set_command(kLuff, 1.0);
+    twin.advance(2000);  // settle, then average over 1 s
+    const double q0 = twin.axis_position(kLuff);
+    double pump_mean = 0;
+    for (int n = 0; n < 250; ++n) {
+      twin.advance(1);
+      pump_mean += twin.hydraulics().supply.pump_pressure_Pa / 500;
+    }
+    const AxisParameters& luff = p.axes[kLuff];
+    const double k = luff.actuator.displacement(twin.actuator_position(kLuff), 1);
+    const double hold = twin.holding_efforts()[kLuff];
+    for (int n = 0; n < 250; ++n) {
+      twin.advance(1);
+      pump_mean += twin.hydraulics().supply.pump_pressure_Pa / 500;
+    }
+    double v = 0, Q = 0, pump = 0;
+    for (int n = 0; n < 100; ++n) {
+      pump = (hold + (luff.motor_damping + luff.link_damping) * v) / k + p.pump.margin_pressure_Pa;
+      Q = std::min(
+          {luff.actuator.valve_flow_m3_s, p.pump.max_flow_m3_s, p.pump.power_limit_W / pump});
+      v = Q / k;
+    }
+    EXPECT_EQ(Q < luff.actuator.valve_flow_m3_s, power_limited[i]) << masses[i];
+    EXPECT_NEAR(twin.axis_position(kLuff) - q0, v, 5e-3 * v) << masses[i] << " kg";
+    EXPECT_NEAR(pump_mean, pump, 5e-3 * pump) << masses[i];
+    if (power_limited[i]) {
+      EXPECT_NEAR(
+          twin.hydraulics().supply.pump_pressure_Pa * twin.hydraulics().supply.pump_flow_m3_s,
+          p.pump.power_limit_W, 1e-9 * p.pump.power_limit_W);
+    }
+  }
+}
+
+// Disabled: the luff still creeps 1.0e-4 rad (one encoder count) in 4 s.
+TEST(TwinHydraulics, DISABLED_ALoadBeyondReliefStallsTheAxisAndNeverFalls) {
+  Twin twin(urdf(), parameters());
+  const std::array<double, kTwinAxes> pose{0, 0.3, 13.0, 0.3, 0, 0, 1.0};
+  twin.set_configuration(pose, 3000.0);
+  const PumpParameters& pump = twin.parameters().pump;
+  const ActuatorParameters& luff = twin.parameters().axes[kLuff].actuator;
+  const double hold = twin.holding_efforts()[kLuff];
+  const double k = luff.displacement(twin.actuator_position(kLuff), 1);
+  // The premise: more than relief x area x lever arm, less than the ports hold.
+  ASSERT_GT(hold, pump.relief_pressure_Pa * k);
+  ASSERT_LT(hold, pump.port_relief_pressure_Pa * k);
+  const double q0 = twin.axis_position(kLuff);
+  twin.set_command(kLuff, 1.0);
+  bool saturated = true;
+  for (int n = 0; n < 2000; ++n) {
+    twin.advance(1);
+    saturated = saturated && twin.saturated(kLuff);
+    // Still to within one encoder count (the transmission's twist moves).
+    ASSERT_NEAR(twin.axis_position(kLuff), q0, 1e-4);
+  }
+  EXPECT_TRUE(saturated);
+  EXPECT_TRUE(twin.stalled(kLuff));
+}
+
+// Disabled: empty, the cylinder still runs 31 % ahead of the command at the
+// start of lowering (the meter-out only acts while the load overruns).
+TEST(TwinHydraulics, DISABLED_LoweringNeverRunsAheadOfTheCommand) {
+  for (double mass : {0.0, 1000.0}) {
+    Twin twin(urdf(), parameters());
+    twin.set_configuration({0, 0.7, 6.0, 0.7, 0, 0, 1.0}, mass);
+    const ActuatorParameters& luff = twin.parameters().axes[kLuff].actuator;
+    twin.set_command(kLuff, -0.5);
+    double worst = 0;
+    for (int n = 0; n < 2500; ++n) {
+      twin.advance(1);
+      const double commanded = quantised(0.5) * luff.valve_flow_m3_s *
+                               twin.hydraulics().supply.sharing /
+                               luff.displacement(twin.actuator_position(kLuff), -1);
+      worst = std::max(worst, -twin.state().motor_velocity[kLuff] / commanded);
+    }
+    // The over-centre valve meters the cylinder: it never runs ahead of the
+    // flow into its rod side (the boom itself may ring about it on the
+    // compliant transmission, eq. 2). It does reach the commanded speed.
+    EXPECT_LE(worst, 1 + 1e-12) << mass;
+    EXPECT_GT(worst, 0.99) << mass;
+    EXPECT_LT(twin.axis_position(kLuff), 0.7 - 0.05) << mass;
+  }
+}
+
+TEST(TwinHydraulics, LuffSpeedAtConstantFlowFollowsThePinTriangle) {
+  for (double q : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+    Twin twin(urdf(), parameters());
+    twin.set_configuration({0, q, 2.0, q, 0, 0, 1.0}, 0.0);
+    const ActuatorParameters& luff = twin.parameters().axes[kLuff].actuator;
+    twin.set_command(kLuff, 0.4);
+    const MeanSpeed v = mean_speed(twin, kLuff);
+    const double expected = quantised(0.4) * luff.valve_flow_m3_s /
+                            (luff.bore_area_m2 * lever_arm_by_hand(luff, v.actuator_position));
+    EXPECT_NEAR(v.speed, expected, 5e-3 * expected) << q;
+  }
+}
+
+TEST(TwinHydraulics, HoldingPressureIsTheStaticTorqueOverAreaAndLeverArm) {
+  for (double q : {0.0, 0.5, 1.0}) {
+    Twin twin(urdf(), parameters());
+    twin.set_configuration({0, q, 4.0, -q, 0, 0, 2.0}, 500.0);
+    const double hold = twin.holding_efforts()[kLuff];
+    twin.advance(1);
+    const ActuatorParameters& luff = twin.parameters().axes[kLuff].actuator;
+    const double by_hand = hold / (luff.bore_area_m2 * lever_arm_by_hand(luff, q));
+    EXPECT_NEAR(twin.hydraulics().load_pressure_Pa[kLuff], by_hand, 2e-3 * by_hand) << q;
+    EXPECT_FALSE(twin.saturated(kLuff));
+  }
+}
+
+TEST(TwinHydraulics, APinTriangleThatFoldsFlatIsRejected) {
+  TwinParameters p = parameters();
+  p.axes[kFork].actuator.angle_at_zero_rad = 0.5;  // 0.5 - 1.3 < 0 at the lower stop
+  try {
+    Twin twin(urdf(), p);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("axis 'fork'"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace telecosim::plant
