@@ -83,6 +83,7 @@ class TelehandlerTwin final : public Slave {
     w.write(s.stuck);
     w.write(s.in_gap);
     w.write(s.saturated);
+    w.write(s.holding_side);
     w.write(s.time_s);
     w.write(s.fault);
     w.write(previous_measured_);
@@ -106,6 +107,7 @@ class TelehandlerTwin final : public Slave {
     s.stuck = r.read<decltype(s.stuck)>();
     s.in_gap = r.read<decltype(s.in_gap)>();
     s.saturated = r.read<decltype(s.saturated)>();
+    s.holding_side = r.read<decltype(s.holding_side)>();
     s.time_s = r.read<double>();
     s.fault = r.read<bool>();
     previous_measured_ = r.read<decltype(previous_measured_)>();

@@ -98,9 +98,9 @@ axes:
   fork:
     joints: [arm_link4_to_armFork_joint]
     actuator: cylinder                 # carriage tilt cylinder on a pin triangle
-    valve_flow_m3_s: 1.2e-3            # 72 L/min
-    cylinder_bore_diameter_m: 0.125
-    cylinder_rod_diameter_m: 0.07
+    valve_flow_m3_s: 1.6e-3            # 96 L/min: about 0.2 rad/s
+    cylinder_bore_diameter_m: 0.16     # holds 3 t on the hook at 6 m extension on its
+    cylinder_rod_diameter_m: 0.09      # rod side (port relief x annulus x lever arm)
     cylinder_base_pin_distance_m: 0.7
     cylinder_rod_pin_distance_m: 0.5
     cylinder_angle_at_zero_rad: 1.5708

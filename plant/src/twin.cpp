@@ -370,6 +370,7 @@ void Twin::set_configuration(const std::array<double, kTwinAxes>& positions, dou
     state_.motor_position[a] =
         positions[a] + twist + (twist != 0 ? std::copysign(gap, twist) : 0.0);
     state_.in_gap[a] = p.backlash && twist == 0;
+    state_.holding_side[a] = state_.effort[a] > 0 ? 1 : (state_.effort[a] < 0 ? -1 : 0);
     state_.stuck[a] = p.friction || p.brake;  // at rest
   }
 }
@@ -558,12 +559,18 @@ void Twin::advance(long steps) {
       const double accel =
           (actuator[a] - p.motor_damping * s.motor_velocity[a] - transmitted[a]) / p.motor_inertia;
       s.motor_velocity[a] += h * accel;
-      // Over-centre valve (on the cylinders): a load that drives the motion
-      // (the effort holds against it) is metered out and never runs ahead of the flow into
-      // the inlet; the valve's back pressure is the effort that brakes it.
+      // Over-centre valve (on the cylinders): lowering (moving against the
+      // side whose load-holding valve carries the load), the outlet is
+      // metered and the cylinder never runs ahead of the flow into its
+      // inlet; the valve's back pressure is the effort that brakes it. The
+      // side is the one latched while the valve was closed: once open, the
+      // pump compresses the column towards dir within a few steps.
       const int dir = direction(command[a]);
+      if (p.actuator.kind == ActuatorParameters::Kind::kCylinder && dir == 0 && s.effort[a] != 0) {
+        s.holding_side[a] = s.effort[a] > 0 ? 1 : -1;
+      }
       if (p.actuator.kind == ActuatorParameters::Kind::kCylinder && dir != 0 &&
-          dir * actuator[a] < 0) {
+          dir == -s.holding_side[a]) {
         const double limit = dir * m.hydraulics_.supply.sharing * demand[a].flow_m3_s /
                              p.actuator.displacement(actuator_x[a], dir);
         if (dir * (s.motor_velocity[a] - limit) > 0) {

@@ -212,7 +212,7 @@ std::vector<std::string> with(std::vector<std::string> a, const std::vector<std:
 /// How closely two closed-loop runs of the step scenario agree when their
 /// sensor readings differ by the protocol's re-quantisation (see below).
 const std::vector<std::pair<const char*, double>> kAgreement{
-    {"plant.q.slew", 30 * 9.6e-5}, {"plant.q.luff", 5e-4},           {"plant.q.extension", 2e-3},
+    {"plant.q.slew", 30 * 9.6e-5}, {"plant.q.luff", 1e-3},           {"plant.q.extension", 2e-3},
     {"plant.q.fork", 1.5e-3},      {"plant.q.basket", 6 * 1.534e-3}, {"plant.q.crane", 1e-4},
     {"plant.q.winch", 2e-3}};
 
@@ -245,8 +245,9 @@ TEST(HardwareInTheLoop, StepScenarioMatchesTheTwinWithinTheProtocolResolution) {
   // difference flips an int8 command now and then (one count = 1/127 of the
   // valve), and the loop carries the flip on: the bound is a few encoder
   // counts of each axis (9.6e-5 rad slew, 1e-4 rad luff/fork, 1 mm
-  // extension/winch, 1.5e-3 rad basket), measured 1.9e-3 rad, 2e-4 rad,
-  // 1 mm, 7e-4 rad, 6.1e-3 rad, 1 mm.
+  // extension/winch, 1.5e-3 rad basket), measured 2e-4 rad, 5e-4 rad
+  // (the over-centre valve meters the luff's lowering), 1 mm, 1e-3 rad,
+  // 1.5e-3 rad, 0.
   for (const auto& [column, bound] : kAgreement) {
     double worst = 0;
     for (std::size_t k = 0; k < h.rows(); ++k)

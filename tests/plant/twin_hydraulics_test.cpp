@@ -82,24 +82,33 @@ TEST(TwinHydraulics, AxesBeyondThePumpShareItsFlowInProportion) {
   }
 }
 
-// Disabled while the power-limited regime still rings (3000 kg: mean pump
-// pressure 12 % below the steady value after 5 s); see CHANGELOG.
-TEST(TwinHydraulics, DISABLED_RaisingTheBoomIsSlowedWhereThePumpReachesItsPowerLimit) {
-  // Only the luff moves, friction off: at steady speed v its effort is the
-  // static torque plus the dampers, tau = tau_hold + (B_m + B_l) v, the pump
-  // runs at p = tau / k + margin and delivers Q = min(valve, max, P / p);
-  // v = Q / k. Solved here by fixed-point iteration.
+TEST(TwinHydraulics, RaisingTheBoomIsSlowedWhereThePumpReachesItsPowerLimit) {
+  // Only the luff moves, friction off: at speed v and acceleration a its
+  // effort is the static torque plus the dampers and the inertia,
+  // tau = tau_hold + (B_m + B_l) v + (J_l + J_m) a, the pump runs at
+  // p = tau / k + margin and delivers Q = min(valve, max, P / p); the
+  // cylinder runs at Q / k and the boom at v = Q / k - tau' (1/beta + 1/K)
+  // (the oil column and the transmission relax as the load torque falls
+  // with the angle). Solved here by fixed-point iteration.
   const std::array<double, 3> masses{0.0, 1000.0, 3000.0};
   const std::array<bool, 3> power_limited{false, true, true};
   for (std::size_t i = 0; i < masses.size(); ++i) {
     TwinParameters p = parameters();
-    for (AxisParameters& a : p.axes) a.friction = false;
-    p.axes[kCrane].brake = true;
+    // The other axes are braked (a heavy load makes their closed oil columns
+    // ring), and the hanging panel, which swings as the boom starts (zeta =
+    // 0.02 rings for a minute), is damped critically, so that the boom
+    // reaches a steady speed.
+    for (std::size_t a = 0; a < kTwinAxes; ++a) {
+      p.axes[a].friction = false;
+      p.axes[a].brake = a != kLuff;
+    }
+    p.payload.sway_damping_ratio = 1.0;
     Twin twin(urdf(), p);
     twin.set_configuration({0, 0.3, 6.0, 0.3, 0, 0, 1.0}, masses[i]);
     twin.set_command(kLuff, 1.0);
     twin.advance(2000);  // settle, then average over 1 s
-    const double q0 = twin.axis_position(kLuff);
+    const double q0 = twin.axis_position(kLuff), v0 = twin.axis_velocity(kLuff);
+    const double tau0 = twin.effort(kLuff);
     double pump_mean = 0;
     for (int n = 0; n < 250; ++n) {
       twin.advance(1);
@@ -108,20 +117,26 @@ TEST(TwinHydraulics, DISABLED_RaisingTheBoomIsSlowedWhereThePumpReachesItsPowerL
     const AxisParameters& luff = p.axes[kLuff];
     const double k = luff.actuator.displacement(twin.actuator_position(kLuff), 1);
     const double hold = twin.holding_efforts()[kLuff];
+    const double inertia = twin.link_inertia(kLuff) + luff.motor_inertia;
     for (int n = 0; n < 250; ++n) {
       twin.advance(1);
       pump_mean += twin.hydraulics().supply.pump_pressure_Pa / 500;
     }
+    const double acceleration = (twin.axis_velocity(kLuff) - v0) / 1.0;
+    const double relaxation =
+        (twin.effort(kLuff) - tau0) / 1.0 * (1 / luff.hydraulic_stiffness + 1 / luff.stiffness);
     double v = 0, Q = 0, pump = 0;
     for (int n = 0; n < 100; ++n) {
-      pump = (hold + (luff.motor_damping + luff.link_damping) * v) / k + p.pump.margin_pressure_Pa;
+      const double tau =
+          hold + (luff.motor_damping + luff.link_damping) * v + inertia * acceleration;
+      pump = tau / k + p.pump.margin_pressure_Pa;
       Q = std::min(
           {luff.actuator.valve_flow_m3_s, p.pump.max_flow_m3_s, p.pump.power_limit_W / pump});
-      v = Q / k;
+      v = Q / k - relaxation;
     }
     EXPECT_EQ(Q < luff.actuator.valve_flow_m3_s, power_limited[i]) << masses[i];
-    EXPECT_NEAR(twin.axis_position(kLuff) - q0, v, 5e-3 * v) << masses[i] << " kg";
-    EXPECT_NEAR(pump_mean, pump, 5e-3 * pump) << masses[i];
+    EXPECT_NEAR(twin.axis_position(kLuff) - q0, v, 2e-3 * v) << masses[i] << " kg";
+    EXPECT_NEAR(pump_mean, pump, 2e-3 * pump) << masses[i];
     if (power_limited[i]) {
       EXPECT_NEAR(
           twin.hydraulics().supply.pump_pressure_Pa * twin.hydraulics().supply.pump_flow_m3_s,
@@ -130,8 +145,7 @@ TEST(TwinHydraulics, DISABLED_RaisingTheBoomIsSlowedWhereThePumpReachesItsPowerL
   }
 }
 
-// Disabled: the luff still creeps 1.0e-4 rad (one encoder count) in 4 s.
-TEST(TwinHydraulics, DISABLED_ALoadBeyondReliefStallsTheAxisAndNeverFalls) {
+TEST(TwinHydraulics, ALoadBeyondReliefStallsTheAxisAndNeverFalls) {
   Twin twin(urdf(), parameters());
   const std::array<double, kTwinAxes> pose{0, 0.3, 13.0, 0.3, 0, 0, 1.0};
   twin.set_configuration(pose, 3000.0);
@@ -155,9 +169,7 @@ TEST(TwinHydraulics, DISABLED_ALoadBeyondReliefStallsTheAxisAndNeverFalls) {
   EXPECT_TRUE(twin.stalled(kLuff));
 }
 
-// Disabled: empty, the cylinder still runs 31 % ahead of the command at the
-// start of lowering (the meter-out only acts while the load overruns).
-TEST(TwinHydraulics, DISABLED_LoweringNeverRunsAheadOfTheCommand) {
+TEST(TwinHydraulics, LoweringNeverRunsAheadOfTheCommand) {
   for (double mass : {0.0, 1000.0}) {
     Twin twin(urdf(), parameters());
     twin.set_configuration({0, 0.7, 6.0, 0.7, 0, 0, 1.0}, mass);
@@ -165,10 +177,12 @@ TEST(TwinHydraulics, DISABLED_LoweringNeverRunsAheadOfTheCommand) {
     twin.set_command(kLuff, -0.5);
     double worst = 0;
     for (int n = 0; n < 2500; ++n) {
+      // The valve's flow over the rod side's displacement where the step
+      // starts (the lever arm is evaluated there).
+      const double x = twin.actuator_position(kLuff);
       twin.advance(1);
       const double commanded = quantised(0.5) * luff.valve_flow_m3_s *
-                               twin.hydraulics().supply.sharing /
-                               luff.displacement(twin.actuator_position(kLuff), -1);
+                               twin.hydraulics().supply.sharing / luff.displacement(x, -1);
       worst = std::max(worst, -twin.state().motor_velocity[kLuff] / commanded);
     }
     // The over-centre valve meters the cylinder: it never runs ahead of the

@@ -2,6 +2,7 @@
 // sway excited by slewing and its damping, and the inertia it adds.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -119,26 +120,25 @@ TEST(Payload, UndampedSwayConservesEnergyToIntegratorTolerance) {
   EXPECT_LT(fine, coarse / 3);
 }
 
-// Disabled: the peak finder sees no peaks after the hand-over to the rigid
-// machine yet; see CHANGELOG.
-TEST(Payload, DISABLED_SlewingExcitesSwayThatDecaysWithTheStatedDamping) {
+TEST(Payload, SlewingExcitesSwayThatDecaysWithTheStatedDamping) {
   const double zeta = 0.05;
   TwinParameters p = parameters();
   p.payload.sway_damping_ratio = zeta;
   Twin twin(urdf(), p);
   twin.set_configuration({0, 0.3, 2.0, 0.3, 0, 0, 3.0}, 400.0);
-  twin.set_command(kSlew, 1.0);
-  twin.advance(1500);
+  twin.set_command(kSlew, 0.1);
+  twin.advance(1000);
   twin.set_command(kSlew, 0.0);
-  twin.advance(1000);  // the turret stops; the panel keeps swinging
-  const double excited = std::abs(twin.payload().sway_across_jib_rad);
-  // From here the machine is held rigid, so only the sway's own damping acts.
-  Twin rigid(urdf(), [&] {
-    TwinParameters h = held(zeta);
-    return h;
-  }());
+  twin.advance(500);  // the turret stops; the panel keeps swinging
+  // From here the machine is held still (every axis stuck, with a stiction
+  // far above any load), so only the sway's own damping acts.
+  TwinState s = twin.state();
+  std::fill(s.u.begin(), s.u.end(), 0.0);
+  s.motor_velocity.fill(0.0);
+  s.stuck.fill(true);
+  Twin rigid(urdf(), held(zeta));
   rigid.set_configuration({0, 0.3, 2.0, 0.3, 0, 0, 3.0}, 400.0);
-  rigid.set_state(twin.state());
+  rigid.set_state(s);
   std::vector<double> peaks;
   double a = 0, b = 0;
   for (int n = 0; n < 15000 && peaks.size() < 6; ++n) {
@@ -150,10 +150,12 @@ TEST(Payload, DISABLED_SlewingExcitesSwayThatDecaysWithTheStatedDamping) {
     b = c;
   }
   ASSERT_GE(peaks.size(), 5u);
-  EXPECT_GT(std::max(excited, peaks[0]), 0.005);  // the slew made it swing
+  // The slew made it swing, and the swing is small (linear damping law).
+  EXPECT_GT(peaks[0], 0.01);
+  EXPECT_LT(peaks[0], 0.1);
   // Half a period apart: amplitude ratio exp(-pi zeta / sqrt(1 - zeta^2)).
   const double ratio = std::pow(peaks[4] / peaks[0], 1.0 / 4.0);
-  EXPECT_NEAR(ratio, std::exp(-kPi * zeta / std::sqrt(1 - zeta * zeta)), 0.01);
+  EXPECT_NEAR(ratio, std::exp(-kPi * zeta / std::sqrt(1 - zeta * zeta)), 0.002);
 }
 
 TEST(Payload, ItsInertiaLowersTheLuffTwoInertiaFrequencyAsByHand) {

@@ -53,6 +53,10 @@ struct TwinState {
   std::array<bool, kTwinAxes> stuck{};   ///< in the stiction region (locked)
   std::array<bool, kTwinAxes> in_gap{};  ///< inside the backlash gap
   std::array<bool, kTwinAxes> saturated{};
+  /// Cylinders: the sign of the effort their load-holding valves carry,
+  /// latched while the valve is closed (+1: bore side); motion against it
+  /// is lowering, which the over-centre valve meters.
+  std::array<int, kTwinAxes> holding_side{};
   double time_s = 0;
   bool fault = false;
 };
