@@ -382,6 +382,9 @@ void Twin::set_state(const TwinState& s) {
                                 std::to_string(state_.q.size()) + ")");
   }
   state_ = s;
+  // The Simbody locks are history (a lock holds the velocity it was set
+  // at); the next step re-derives them from `stuck`, as a fresh twin does.
+  impl_->apply_locks({});
 }
 
 double Twin::link_inertia(std::size_t axis) const {

@@ -76,15 +76,21 @@ TEST(TwinFmu, SerialisedStateReplaysBitIdenticallyInAFreshInstance) {
   {
     Instance twin(twin_fmu(), "a");
     initialise(twin);
-    twin.set_real("cmd.luff", 0.4);
+    // Lowering (the over-centre valve's latched side), slewing with a panel
+    // on the hook (the swing).
+    twin.set_real("cmd.luff", -0.4);
     twin.set_real("cmd.extension", -0.2);
+    twin.set_real("cmd.slew", 0.3);
+    twin.set_real("payload_mass_kg", 400.0);
     for (int n = 0; n < 50; ++n) ASSERT_EQ(twin.do_step(n * 0.01, 0.01), fmi2OK);
     bytes = twin.serialize(twin.get_state());
     for (int n = 50; n < 120; ++n) {
       ASSERT_EQ(twin.do_step(n * 0.01, 0.01), fmi2OK);
       expected.push_back(twin.get_real("q.luff"));
       expected.push_back(twin.get_real("joint.arm_link1_to_arm2_joint"));
+      expected.push_back(twin.get_real("payload_sway_across"));
     }
+    EXPECT_GT(std::abs(expected.back()), 1e-3);  // it does swing
   }
   Instance fresh(twin_fmu(), "b");
   initialise(fresh);
@@ -94,6 +100,7 @@ TEST(TwinFmu, SerialisedStateReplaysBitIdenticallyInAFreshInstance) {
     ASSERT_EQ(fresh.do_step(n * 0.01, 0.01), fmi2OK);
     replay.push_back(fresh.get_real("q.luff"));
     replay.push_back(fresh.get_real("joint.arm_link1_to_arm2_joint"));
+    replay.push_back(fresh.get_real("payload_sway_across"));
   }
   EXPECT_EQ(replay, expected);
 }

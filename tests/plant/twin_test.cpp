@@ -256,7 +256,7 @@ TEST(Twin, RunsAreBitIdenticalAndStateReplays) {
     t->set_configuration({0.1, 0.5, 2.0, 0, 0, 0, 1.0}, 100.0);
     t->set_command(kSlew, 0.4);
     t->set_command(kExtension, -0.3);
-    t->set_command(kLuff, 0.2);
+    t->set_command(kLuff, -0.2);  // lowering: the over-centre valve meters it
     return t;
   };
   auto a = make();
@@ -267,13 +267,17 @@ TEST(Twin, RunsAreBitIdenticalAndStateReplays) {
   const TwinState saved = a->state();
   a->advance(700);
   const std::vector<double> after = a->state().q;
+  const std::array<double, 2> swing = a->state().swing_q;
+  EXPECT_NE(swing[0], 0.0);  // the hook swings
   a->set_state(saved);
   a->advance(700);
   EXPECT_EQ(a->state().q, after);
+  EXPECT_EQ(a->state().swing_q, swing);
   auto fresh = make();
   fresh->set_state(saved);
   fresh->advance(700);
   EXPECT_EQ(fresh->state().q, after);
+  EXPECT_EQ(fresh->state().swing_q, swing);
 }
 
 TEST(Twin, BadInputsAreNamedOrFault) {
