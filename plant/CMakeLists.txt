@@ -19,6 +19,7 @@ add_library(telecosim_plant STATIC
   src/hydraulics.cpp
   src/robot_description.cpp
   src/multibody_model.cpp
+  src/tree_dynamics.cpp
   src/twin_parameters.cpp
   src/twin.cpp)
 add_library(telecosim::plant ALIAS telecosim_plant)
@@ -27,6 +28,10 @@ target_include_directories(telecosim_plant SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS
 find_package(yaml-cpp CONFIG REQUIRED)
 target_link_libraries(telecosim_plant PUBLIC Eigen3::Eigen telecosim_hardware_drive PRIVATE ${urdfdom_LIBRARIES} yaml-cpp)
 telecosim_uses_simbody(telecosim_plant)
+# -UNDEBUG (for Simbody) would turn Eigen's run-time checks on in the hot
+# path; outside Debug builds they stay off in every translation unit that
+# sees the plant's Eigen types.
+target_compile_definitions(telecosim_plant PUBLIC $<$<NOT:$<CONFIG:Debug>>:EIGEN_NO_DEBUG>)
 telecosim_warnings(telecosim_plant)
 
 # The axis contract (DESIGN.md section 4) shared with telehandler_can.fmu.

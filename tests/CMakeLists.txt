@@ -75,6 +75,7 @@ target_compile_definitions(cli_test PRIVATE TELECOSIM_EXECUTABLE="$<TARGET_FILE:
 telecosim_add_test(plant_test
   SOURCES plant/multibody_model_test.cpp plant/joint_laws_test.cpp plant/hydraulics_test.cpp
     plant/twin_test.cpp plant/twin_hydraulics_test.cpp plant/twin_payload_test.cpp
+    plant/tree_dynamics_test.cpp
   LINK_LIBRARIES telecosim::plant)
 telecosim_uses_simbody(plant_test)
 target_compile_definitions(plant_test PRIVATE

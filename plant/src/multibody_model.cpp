@@ -37,6 +37,54 @@ SimTK::MassProperties mass_properties(const LinkDescription& l) {
   return SimTK::MassProperties(l.mass_kg, com, about_com.shiftFromMassCenter(com, l.mass_kg));
 }
 
+Eigen::Isometry3d to_eigen(const SimTK::Transform& X) {
+  Eigen::Isometry3d r = Eigen::Isometry3d::Identity();
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) r.linear()(i, j) = X.R().asMat33()(i, j);
+    r.translation()[i] = X.p()[i];
+  }
+  return r;
+}
+
+/// Mass, centre and central inertia of a part, in some frame.
+struct Part {
+  double mass = 0;
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d I_com = Eigen::Matrix3d::Zero();
+};
+
+/// A Simbody body's mass properties re-expressed through X_AB (body B in A).
+Part part_in(const SimTK::MassProperties& mp, const Eigen::Isometry3d& X_AB) {
+  Part p;
+  p.mass = mp.getMass();
+  if (p.mass == 0) return p;
+  const SimTK::Inertia central = mp.getInertia().shiftToMassCenter(mp.getMassCenter(), p.mass);
+  Eigen::Matrix3d I;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) I(i, j) = central.toMat33()(i, j);
+  }
+  const SimTK::Vec3& c = mp.getMassCenter();
+  p.com = X_AB * Eigen::Vector3d(c[0], c[1], c[2]);
+  p.I_com = X_AB.linear() * I * X_AB.linear().transpose();
+  return p;
+}
+
+/// Two parts as one (parallel-axis theorem about the joint centre of mass).
+Part merged(const Part& a, const Part& b) {
+  if (b.mass == 0) return a;
+  if (a.mass == 0) return b;
+  Part r;
+  r.mass = a.mass + b.mass;
+  r.com = (a.mass * a.com + b.mass * b.com) / r.mass;
+  auto shifted = [&](const Part& p) {
+    const Eigen::Vector3d d = p.com - r.com;
+    return Eigen::Matrix3d(
+        p.I_com + p.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose()));
+  };
+  r.I_com = shifted(a) + shifted(b);
+  return r;
+}
+
 }  // namespace
 
 MultibodyModel::MultibodyModel(RobotDescription robot, const SimTK::Vec3& g_W,
@@ -185,6 +233,59 @@ SimTK::Vector MultibodyModel::holding_forces(
       per_joint[static_cast<int>(j)] = residual[joint_u_[j]];
   }
   return per_joint;
+}
+
+TreeDynamics MultibodyModel::tree() const {
+  const SimTK::State& state = system_.getDefaultState();
+  // Each Simbody body lives in one tree body's frame (its own M frame, or
+  // the frame of the body it is welded to): where, and through which X.
+  const int count = matter_.getNumBodies();
+  std::vector<int> owner(static_cast<std::size_t>(count), -1);
+  std::vector<Eigen::Isometry3d> X_OwnerB(static_cast<std::size_t>(count),
+                                          Eigen::Isometry3d::Identity());
+  std::vector<TreeBody> bodies;
+  std::vector<Part> parts;
+  for (SimTK::MobilizedBodyIndex i(1); i < count; ++i) {
+    const SimTK::MobilizedBody& b = matter_.getMobilizedBody(i);
+    const auto parent =
+        static_cast<std::size_t>(b.getParentMobilizedBody().getMobilizedBodyIndex());
+    const Eigen::Isometry3d X_OwnerF = X_OwnerB[parent] * to_eigen(b.getDefaultInboardFrame());
+    const Eigen::Isometry3d X_MB = to_eigen(b.getDefaultOutboardFrame()).inverse();
+    const auto k = static_cast<std::size_t>(i);
+    if (SimTK::MobilizedBody::Weld::isInstanceOf(b)) {
+      owner[k] = owner[parent];
+      X_OwnerB[k] = X_OwnerF * X_MB;
+      if (owner[k] >= 0) {
+        auto& p = parts[static_cast<std::size_t>(owner[k])];
+        p = merged(p, part_in(b.getDefaultMassProperties(), X_OwnerB[k]));
+      }
+      continue;
+    }
+    TreeBody t;
+    if (SimTK::MobilizedBody::Pin::isInstanceOf(b)) {
+      t.kind = MobilizerKind::kPin;
+    } else if (SimTK::MobilizedBody::Slider::isInstanceOf(b)) {
+      t.kind = MobilizerKind::kSlider;
+    } else if (SimTK::MobilizedBody::Universal::isInstanceOf(b)) {
+      t.kind = MobilizerKind::kUniversal;
+    } else {
+      throw std::logic_error("the fast dynamics has no mobilizer like body " +
+                             std::to_string(static_cast<int>(i)) + "'s");
+    }
+    t.parent = owner[parent];
+    t.first_mobility = b.getFirstUIndex(state);
+    t.X_PF = X_OwnerF;
+    owner[k] = static_cast<int>(bodies.size());
+    X_OwnerB[k] = X_MB;
+    bodies.push_back(t);
+    parts.push_back(part_in(b.getDefaultMassProperties(), X_MB));
+  }
+  for (std::size_t k = 0; k < bodies.size(); ++k) {
+    bodies[k].mass_kg = parts[k].mass;
+    bodies[k].p_BoBcm_B = parts[k].com;
+    bodies[k].I_Bcm_B = parts[k].I_com;
+  }
+  return TreeDynamics(std::move(bodies), Eigen::Vector3d(g_W_[0], g_W_[1], g_W_[2]));
 }
 
 }  // namespace telecosim::plant

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "telecosim/plant/robot_description.hpp"
+#include "telecosim/plant/tree_dynamics.hpp"
 
 namespace telecosim::plant {
 
@@ -92,6 +93,11 @@ class MultibodyModel {
   /// Gravity on every body as Simbody body forces (moment about the body
   /// origin, force), in Ground. @pre realized to Position.
   [[nodiscard]] SimTK::Vector_<SimTK::SpatialVec> gravity_body_forces(const SimTK::State& s) const;
+
+  /// The same tree for the fast joint-space dynamics: one TreeBody per
+  /// mobilized body that moves (welded bodies merged into their parent),
+  /// mobilities in Simbody's order, the default mass properties.
+  [[nodiscard]] TreeDynamics tree() const;
 
   /// Map a per-joint vector (URDF joint order) to Simbody mobility order.
   [[nodiscard]] SimTK::UIndex mobility(std::size_t joint) const { return joint_u_[joint]; }
