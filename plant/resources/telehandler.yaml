@@ -4,6 +4,9 @@
 # Values are plausible for an MRT 2260-class machine (docs/twin.md), chosen
 # so that the paper's Table 1 gains are sensible; calibrate against logs.
 physics_step_s: 0.002
+# fast: the joint-space dynamics of the tree (docs/performance.md); reference:
+# Simbody's own realisation each step, the same equations, ten times slower.
+integration: fast
 # The telescope sections are held together by a stiff spring-damper.
 section_coupling_stiffness_N_m: 2.0e7
 section_coupling_damping_Ns_m: 5.0e4

@@ -85,7 +85,18 @@ class Twin::Impl {
     model_ = std::make_unique<MultibodyModel>(robot_, SimTK::Vec3(0, 0, -kGravity),
                                               std::vector<std::vector<std::size_t>>{}, load);
     state_ = model_->make_state();
-    mobility_forces_ = SimTK::Vector(state_.getNU(), 0.0);
+    tree_.emplace(model_->tree());
+    const int n = state_.getNU();
+    mobility_forces_ = SimTK::Vector(n, 0.0);
+    q_.setZero(n);
+    u_.setZero(n);
+    f_.setZero(n);
+    udot_.setZero(n);
+    lock_force_.setZero(n);
+    locked_u_.assign(static_cast<std::size_t>(n), false);
+    joint_u_.clear();
+    for (std::size_t j = 0; j < robot_.joints.size(); ++j) joint_u_.push_back(model_->mobility(j));
+    swing_u_ = model_->swing_body() ? model_->swing_body()->getFirstUIndex(state_) : -1;
     locked_.fill(false);
     built_payload_kg_ = payload_kg;
     if (cable_joint_) hanging_ = hanging_body(payload_kg);
@@ -97,6 +108,8 @@ class Twin::Impl {
     double mass_kg = 0;
     Eigen::Vector3d p_HoHcm_H = Eigen::Vector3d::Zero();
     Eigen::Matrix3d I_Hcm_H = Eigen::Matrix3d::Zero();
+    /// The swing's two axes (the cable frame's x, then its y), in H.
+    std::array<Eigen::Vector3d, 2> swing_axes_H;
   };
   Hanging hanging_body(double payload_kg) const {
     const JointDescription& cable = robot_.joints[*cable_joint_];
@@ -117,6 +130,11 @@ class Twin::Impl {
     };
     h.I_Hcm_H =
         shifted(hook.mass_kg, hook.p_LoLcm_L, hook.I_Lcm_L) + shifted(payload_kg, p_panel, I_panel);
+    // The swing turns about the cable frame's x, then its y (MultibodyModel).
+    const Eigen::Matrix3d R_JC =
+        Eigen::Quaterniond::FromTwoVectors(-Eigen::Vector3d::UnitZ(), cable.axis_J)
+            .toRotationMatrix();
+    h.swing_axes_H = {R_JC.col(0), R_JC.col(1)};
     return h;
   }
 
@@ -129,19 +147,12 @@ class Twin::Impl {
     // axis), the pivot is at -cable_length along the axis.
     const Eigen::Vector3d r = hanging_.p_HoHcm_H + cable_length * cable.axis_J;
     const double l = std::max(r.dot(cable.axis_J), 1e-3);
-    // The swing turns about the cable frame's x, then its y (MultibodyModel).
-    const Eigen::Matrix3d R_JC =
-        Eigen::Quaterniond::FromTwoVectors(-Eigen::Vector3d::UnitZ(), cable.axis_J)
-            .toRotationMatrix();
-    const Eigen::Vector3d ax = R_JC.col(0);
-    const Eigen::Vector3d ay = R_JC.col(1);
     std::array<double, 2> c{};
     const double m = hanging_.mass_kg;
-    for (int k = 0; k < 2; ++k) {
-      const Eigen::Vector3d& e = k == 0 ? ax : ay;
+    for (std::size_t k = 0; k < 2; ++k) {
+      const Eigen::Vector3d& e = hanging_.swing_axes_H[k];
       const double I = e.dot(hanging_.I_Hcm_H * e) + m * l * l;
-      c[static_cast<std::size_t>(k)] =
-          2 * p_.payload.sway_damping_ratio * std::sqrt(m * kGravity * l * I);
+      c[k] = 2 * p_.payload.sway_damping_ratio * std::sqrt(m * kGravity * l * I);
     }
     return c;
   }
@@ -160,54 +171,63 @@ class Twin::Impl {
   SimTK::Vector mobility_forces_;
   std::array<bool, kTwinAxes> locked_{};
   HydraulicReport hydraulics_;
-
-  const MultibodyModel& model() const { return *model_; }
+  // The links' coordinates in Simbody's mobility order (u = qdot for every
+  // mobilizer here), the forces on them and their accelerations: the step
+  // works on these; Simbody's state is written from them where it is used.
+  std::optional<TreeDynamics> tree_;
+  TreeDynamics::Vector q_, u_, f_, udot_, lock_force_;
+  std::vector<bool> locked_u_;
+  std::vector<int> joint_u_;
+  int swing_u_ = -1;
 
   double position(std::size_t axis) const {
     double q = 0;
-    for (std::size_t j : axis_joints_[axis]) q += model_->joint_position(state_, j);
+    for (std::size_t j : axis_joints_[axis]) q += q_[joint_u_[j]];
     return q;
   }
   double velocity(std::size_t axis) const {
     double v = 0;
-    for (std::size_t j : axis_joints_[axis]) v += model_->joint_velocity(state_, j);
+    for (std::size_t j : axis_joints_[axis]) v += u_[joint_u_[j]];
     return v;
   }
   void set_velocity(std::size_t axis, double v) {
     const double share = v / static_cast<double>(axis_joints_[axis].size());
-    for (std::size_t j : axis_joints_[axis]) model_->set_joint_velocity(state_, j, share);
+    for (std::size_t j : axis_joints_[axis]) u_[joint_u_[j]] = share;
   }
 
-  /// TwinState -> Simbody state (positions and velocities).
+  /// TwinState -> coordinates.
   void write(const TwinState& s) {
     for (std::size_t j = 0; j < s.q.size(); ++j) {
-      model_->set_joint_position(state_, j, s.q[j]);
-      model_->set_joint_velocity(state_, j, s.u[j]);
+      q_[joint_u_[j]] = s.q[j];
+      u_[joint_u_[j]] = s.u[j];
     }
-    if (const SimTK::MobilizedBody* swing = model_->swing_body()) {
-      for (int k = 0; k < 2; ++k) {
-        swing->setOneQ(state_, SimTK::MobilizerQIndex(k), s.swing_q[static_cast<std::size_t>(k)]);
-        swing->setOneU(state_, SimTK::MobilizerUIndex(k), s.swing_u[static_cast<std::size_t>(k)]);
+    if (swing_u_ >= 0) {
+      for (std::size_t k = 0; k < 2; ++k) {
+        q_[swing_u_ + static_cast<int>(k)] = s.swing_q[k];
+        u_[swing_u_ + static_cast<int>(k)] = s.swing_u[k];
       }
     }
   }
-  /// Simbody state -> TwinState; false if anything is not finite.
+  /// Coordinates -> TwinState; false if anything is not finite.
   bool read(TwinState& s) const {
-    bool finite = true;
     for (std::size_t j = 0; j < s.q.size(); ++j) {
-      s.q[j] = model_->joint_position(state_, j);
-      s.u[j] = model_->joint_velocity(state_, j);
-      finite = finite && std::isfinite(s.q[j]) && std::isfinite(s.u[j]);
+      s.q[j] = q_[joint_u_[j]];
+      s.u[j] = u_[joint_u_[j]];
     }
-    if (const SimTK::MobilizedBody* swing = model_->swing_body()) {
-      for (int k = 0; k < 2; ++k) {
-        s.swing_q[static_cast<std::size_t>(k)] = swing->getOneQ(state_, SimTK::MobilizerQIndex(k));
-        s.swing_u[static_cast<std::size_t>(k)] = swing->getOneU(state_, SimTK::MobilizerUIndex(k));
-        finite = finite && std::isfinite(s.swing_q[static_cast<std::size_t>(k)]) &&
-                 std::isfinite(s.swing_u[static_cast<std::size_t>(k)]);
+    if (swing_u_ >= 0) {
+      for (std::size_t k = 0; k < 2; ++k) {
+        s.swing_q[k] = q_[swing_u_ + static_cast<int>(k)];
+        s.swing_u[k] = u_[swing_u_ + static_cast<int>(k)];
       }
     }
-    return finite;
+    return q_.allFinite() && u_.allFinite();
+  }
+  /// Coordinates -> Simbody's state (for what Simbody computes).
+  void sync_simbody() {
+    for (int i = 0; i < q_.size(); ++i) {
+      state_.updQ()[i] = q_[i];
+      state_.updU()[i] = u_[i];
+    }
   }
 
   void apply_locks(const std::array<bool, kTwinAxes>& want) {
@@ -215,13 +235,34 @@ class Twin::Impl {
       if (want[a] == locked_[a]) continue;
       if (want[a]) set_velocity(a, 0.0);
       for (std::size_t j : axis_joints_[a]) {
+        locked_u_[static_cast<std::size_t>(joint_u_[j])] = want[a];
+        if (p_.integration != Integration::kReference) continue;
         if (want[a]) {
-          model_->joint_body(j).lock(state_, SimTK::Motion::Velocity);
+          model_->joint_body(j).lockAt(state_, 0.0, SimTK::Motion::Velocity);
         } else {
           model_->joint_body(j).unlock(state_);
         }
       }
       locked_[a] = want[a];
+    }
+  }
+
+  /// udot_ and lock_force_ for the coordinates, forces f_ and locks.
+  void dynamics() {
+    if (p_.integration == Integration::kFast) {
+      tree_->update(q_, u_);
+      tree_->accelerations(f_, locked_u_, udot_, lock_force_);
+      return;
+    }
+    sync_simbody();
+    for (int i = 0; i < f_.size(); ++i) mobility_forces_[i] = f_[i];
+    model_->discrete_forces().setAllMobilityForces(state_, mobility_forces_);
+    model_->system().realize(state_, SimTK::Stage::Acceleration);
+    SimTK::Vector lock_forces;
+    model_->upd_matter().findMotionForces(state_, lock_forces);
+    for (int i = 0; i < f_.size(); ++i) {
+      udot_[i] = state_.getUDot()[i];
+      lock_force_[i] = lock_forces[i];
     }
   }
 
@@ -231,37 +272,33 @@ class Twin::Impl {
   /// axis together (q_k = q_first), cheaper than a Simbody constraint, plus
   /// the cable's sway damping.
   void set_forces(const std::array<double, kTwinAxes>& axis_force) {
-    mobility_forces_ = 0;
+    f_.setZero();
     for (std::size_t a = 0; a < kTwinAxes; ++a) {
       const auto& joints = axis_joints_[a];
-      for (std::size_t j : joints) mobility_forces_[model_->mobility(j)] += axis_force[a];
-      const std::size_t first = joints[0];
+      for (std::size_t j : joints) f_[joint_u_[j]] += axis_force[a];
+      const int first = joint_u_[joints[0]];
       for (std::size_t k = 1; k < joints.size(); ++k) {
-        const double stretch =
-            model_->joint_position(state_, joints[k]) - model_->joint_position(state_, first);
-        const double rate =
-            model_->joint_velocity(state_, joints[k]) - model_->joint_velocity(state_, first);
+        const int i = joint_u_[joints[k]];
+        const double stretch = q_[i] - q_[first];
+        const double rate = u_[i] - u_[first];
         const double f =
             -p_.section_coupling_stiffness * stretch - p_.section_coupling_damping * rate;
-        mobility_forces_[model_->mobility(joints[k])] += f;
-        mobility_forces_[model_->mobility(first)] -= f;
+        f_[i] += f;
+        f_[first] -= f;
       }
     }
-    if (const SimTK::MobilizedBody* swing = model_->swing_body()) {
-      const auto c = sway_damping(model_->joint_position(state_, *cable_joint_));
-      for (int k = 0; k < 2; ++k) {
-        const int ui = swing->getFirstUIndex(state_) + k;
-        mobility_forces_[ui] =
-            -c[static_cast<std::size_t>(k)] * swing->getOneU(state_, SimTK::MobilizerUIndex(k));
-      }
+    if (swing_u_ >= 0) {
+      const auto c = sway_damping(q_[joint_u_[*cable_joint_]]);
+      f_[swing_u_] = -c[0] * u_[swing_u_];
+      f_[swing_u_ + 1] = -c[1] * u_[swing_u_ + 1];
     }
-    model_->discrete_forces().setAllMobilityForces(state_, mobility_forces_);
   }
 
   /// Swing angles that hang the cable vertically at the current positions.
   /// @pre the swing angles are 0.
   std::array<double, 2> hanging_swing() {
     const SimTK::MobilizedBody* swing = model_->swing_body();
+    sync_simbody();
     model_->system().realize(state_, SimTK::Stage::Position);
     const SimTK::Rotation R_GF = swing->getParentMobilizedBody().getBodyRotation(state_) *
                                  swing->getInboardFrame(state_).R();
@@ -326,6 +363,7 @@ std::array<double, kTwinAxes> Twin::holding_efforts() const {
     m.build(m.payload_kg_);
     m.write(state_);
   }
+  m.sync_simbody();
   m.model_->system().realize(m.state_, SimTK::Stage::Position);
   const SimTK::Vector per_joint = m.model_->holding_forces(m.state_, {});
   std::array<double, kTwinAxes> holding{};
@@ -394,25 +432,38 @@ double Twin::link_inertia(std::size_t axis) const {
   const std::array<bool, kTwinAxes> locks = m.locked_;
   std::array<bool, kTwinAxes> free = locks;
   free[axis] = false;
+  // apply_locks zeroes the velocity of what it locks: keep them.
+  const TreeDynamics::Vector u = m.u_;
   m.apply_locks(free);
-  auto acceleration = [&](double force) {
-    std::array<double, kTwinAxes> f{};
-    f[axis] = force;
-    m.set_forces(f);
-    m.model_->system().realize(m.state_, SimTK::Stage::Acceleration);
-    double a = 0;
-    for (std::size_t j : m.axis_joints_[axis]) a += m.state_.getUDot()[m.model_->mobility(j)];
-    return a;
-  };
-  const double a0 = acceleration(0.0);
-  const double a1 = acceleration(1.0);
+  double inertia = 0;
+  if (parameters_.integration == Integration::kFast) {
+    m.set_forces({});
+    m.dynamics();
+    TreeDynamics::Vector e = TreeDynamics::Vector::Zero(m.u_.size());
+    for (std::size_t j : m.axis_joints_[axis]) e[m.joint_u_[j]] = 1;
+    inertia = m.tree_->effective_inertia(e);
+  } else {
+    auto acceleration = [&](double force) {
+      std::array<double, kTwinAxes> f{};
+      f[axis] = force;
+      m.set_forces(f);
+      m.dynamics();
+      double a = 0;
+      for (std::size_t j : m.axis_joints_[axis]) a += m.udot_[m.joint_u_[j]];
+      return a;
+    };
+    const double a0 = acceleration(0.0);
+    inertia = 1.0 / (acceleration(1.0) - a0);
+  }
   m.apply_locks(locks);
-  return 1.0 / (a1 - a0);
+  m.u_ = u;
+  return inertia;
 }
 
 double Twin::mechanical_energy() const {
   Impl& m = *impl_;
   m.write(state_);
+  m.sync_simbody();
   m.model_->system().realize(m.state_, SimTK::Stage::Dynamics);
   double e = m.model_->system().calcKineticEnergy(m.state_) +
              m.model_->system().calcPotentialEnergy(m.state_);
@@ -440,6 +491,7 @@ PayloadReport Twin::payload() const {
   PayloadReport r;
   if (!m.cable_joint_) return r;
   m.write(state_);
+  m.sync_simbody();
   m.model_->system().realize(m.state_, SimTK::Stage::Position);
   const JointDescription& cable = m.robot_.joints[*m.cable_joint_];
   const SimTK::MobilizedBody& hook = m.model_->joint_body(*m.cable_joint_);
@@ -539,10 +591,7 @@ void Twin::advance(long steps) {
     }
     m.apply_locks(locks);
     m.set_forces(axis_force);
-    m.model_->system().realize(m.state_, SimTK::Stage::Acceleration);
-    SimTK::Vector lock_forces;
-    m.model_->upd_matter().findMotionForces(m.state_, lock_forces);
-    const SimTK::Vector& udot = m.state_.getUDot();
+    m.dynamics();
     // Break-away: a stuck axis slides once the effort it needs to stay still
     // exceeds the static friction (the brake holds whatever it takes).
     for (std::size_t a = 0; a < kTwinAxes; ++a) {
@@ -551,7 +600,7 @@ void Twin::advance(long steps) {
       if (!s.stuck[a] || braked) continue;
       double needed = 0;
       for (std::size_t j : m.axis_joints_[a]) {
-        needed = std::max(needed, std::abs(lock_forces[m.model_->mobility(j)]));
+        needed = std::max(needed, std::abs(m.lock_force_[m.joint_u_[j]]));
       }
       if (needed > static_limit[a]) s.stuck[a] = false;
     }
@@ -585,17 +634,17 @@ void Twin::advance(long steps) {
     }
     // Every mobility (joints and the cable's swing; u = qdot for all of
     // them): u += h udot, then q += h u; locked joints stay still.
-    SimTK::Vector& u = m.state_.updU();
-    for (int ui = 0; ui < u.size(); ++ui) u[ui] += h * udot[ui];
+    TreeDynamics::Vector& u = m.u_;
+    TreeDynamics::Vector& q = m.q_;
+    u += h * m.udot_;
     for (std::size_t a = 0; a < kTwinAxes; ++a) {
       if (!m.locked_[a]) continue;
-      for (std::size_t j : m.axis_joints_[a]) u[m.model_->mobility(j)] = 0.0;
+      for (std::size_t j : m.axis_joints_[a]) u[m.joint_u_[j]] = 0.0;
     }
-    SimTK::Vector& q = m.state_.updQ();
     for (std::size_t j = 0; j < s.q.size(); ++j) {
       const auto& joint = m.robot_.joints[j];
-      const int qi = m.model_->joint_body(j).getFirstQIndex(m.state_);
-      const int ui = m.model_->mobility(j);
+      const int qi = m.joint_u_[j];
+      const int ui = qi;
       q[qi] += h * u[ui];
       if (joint.type == JointType::kRevolute || joint.type == JointType::kPrismatic) {
         if (q[qi] < joint.lower) {
@@ -607,11 +656,9 @@ void Twin::advance(long steps) {
         }
       }
     }
-    if (const SimTK::MobilizedBody* swing = m.model_->swing_body()) {
-      const int qi = swing->getFirstQIndex(m.state_);
-      const int ui = swing->getFirstUIndex(m.state_);
-      q[qi] += h * u[ui];
-      q[qi + 1] += h * u[ui + 1];
+    if (m.swing_u_ >= 0) {
+      q[m.swing_u_] += h * u[m.swing_u_];
+      q[m.swing_u_ + 1] += h * u[m.swing_u_ + 1];
     }
     for (std::size_t a = 0; a < kTwinAxes; ++a) {
       const AxisParameters& p = parameters_.axes[a];

@@ -174,8 +174,18 @@ TwinParameters load_twin_parameters(
   }
   const Reader r(file);
   TwinParameters t;
-  r.only(root, {"physics_step_s", "section_coupling_stiffness_N_m", "section_coupling_damping_Ns_m",
-                "hydraulics", "payload", "axes"});
+  r.only(root, {"physics_step_s", "integration", "section_coupling_stiffness_N_m",
+                "section_coupling_damping_Ns_m", "hydraulics", "payload", "axes"});
+  if (const YAML::Node n = root["integration"]) {
+    const std::string how = n.IsScalar() ? n.as<std::string>() : "";
+    if (how == "fast") {
+      t.integration = Integration::kFast;
+    } else if (how == "reference") {
+      t.integration = Integration::kReference;
+    } else {
+      r.fail(n, "'integration' must be fast or reference");
+    }
+  }
   if (root["physics_step_s"]) t.physics_step_s = r.number(root["physics_step_s"], "physics_step_s");
   if (!(t.physics_step_s > 0)) r.fail(root["physics_step_s"], "physics_step_s must be > 0");
   if (root["section_coupling_stiffness_N_m"]) {

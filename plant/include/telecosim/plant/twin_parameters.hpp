@@ -64,8 +64,19 @@ struct PayloadParameters {
   double sway_damping_ratio = 0.02;
 };
 
+/// How the links' dynamics is evaluated each physics step.
+enum class Integration {
+  /// TreeDynamics (CRBA + RNEA on the tree Simbody builds): the same
+  /// equations, about ten times cheaper.
+  kFast,
+  /// Simbody's realize(Acceleration): the reference the fast path is tested
+  /// against.
+  kReference
+};
+
 struct TwinParameters {
   double physics_step_s = 1e-3;
+  Integration integration = Integration::kFast;
   /// Spring-damper that keeps the sections of a multi-joint axis (the
   /// telescope) moving together: q_k - q_first is pulled to 0 [N/m, N.s/m].
   double section_coupling_stiffness = 1e8;
