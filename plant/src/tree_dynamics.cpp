@@ -8,24 +8,26 @@ namespace telecosim::plant {
 namespace {
 
 using Vector6 = TreeDynamics::Vector6;
-using Matrix6 = TreeDynamics::Matrix6;
+using Inertia = TreeDynamics::Inertia;
+using Transform = TreeDynamics::Transform;
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
 
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d m;
-  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return m;
+/// Motion vector to the body: [w; v] -> [E w; E (v - p x w)].
+Vector6 to_body(const Transform& X, const Vector6& m) {
+  Vector6 r;
+  const Vector3d w = m.head<3>();
+  r.head<3>() = X.E * w;
+  r.tail<3>() = X.E * (m.tail<3>() - X.p.cross(w));
+  return r;
 }
 
-/// Motion transform to a child frame C from its parent P: R_PC the child's
-/// orientation, p_PC its origin, in P. [w; v]_C = [E w; E (v - p x w)], E = R_PC^T.
-Matrix6 motion_transform(const Eigen::Matrix3d& R_PC, const Eigen::Vector3d& p_PC) {
-  const Eigen::Matrix3d E = R_PC.transpose();
-  Matrix6 X;
-  X.topLeftCorner<3, 3>() = E;
-  X.topRightCorner<3, 3>().setZero();
-  X.bottomLeftCorner<3, 3>() = -E * skew(p_PC);
-  X.bottomRightCorner<3, 3>() = E;
-  return X;
+/// Force vector to the parent: [n; f] -> [E^T n + p x E^T f; E^T f].
+Vector6 to_parent(const Transform& X, const Vector6& f) {
+  Vector6 r;
+  r.tail<3>() = X.E.transpose() * f.tail<3>();
+  r.head<3>() = X.E.transpose() * f.head<3>() + X.p.cross(r.tail<3>());
+  return r;
 }
 
 /// v x m (motion cross product) and v x* f (force cross product).
@@ -42,15 +44,25 @@ Vector6 cross_force(const Vector6& v, const Vector6& f) {
   return r;
 }
 
-/// Spatial inertia about the body origin: [I_c - m c~ c~, m c~; -m c~, m 1].
-Matrix6 spatial_inertia(double m, const Eigen::Vector3d& c, const Eigen::Matrix3d& I_c) {
-  const Eigen::Matrix3d C = skew(c);
-  Matrix6 I;
-  I.topLeftCorner<3, 3>() = I_c - m * C * C;
-  I.topRightCorner<3, 3>() = m * C;
-  I.bottomLeftCorner<3, 3>() = -m * C;
-  I.bottomRightCorner<3, 3>() = m * Eigen::Matrix3d::Identity();
-  return I;
+/// Momentum of a motion: [I w + h x v; m v - h x w].
+Vector6 times(const Inertia& I, const Vector6& m) {
+  Vector6 r;
+  r.head<3>() = I.I * m.head<3>() + I.h.cross(m.tail<3>());
+  r.tail<3>() = I.m * m.tail<3>() - I.h.cross(m.head<3>());
+  return r;
+}
+
+/// A body's inertia in its parent's frame, added to `sum`: rotate, then
+/// move the origin by -p (I' = I + m (|p|^2 1 - p p^T) + 2 (p.h) 1 - h p^T - p h^T).
+void add_to_parent(const Transform& X, const Inertia& child, Inertia& sum) {
+  const Vector3d h = X.E.transpose() * child.h;
+  const Matrix3d I = X.E.transpose() * child.I * X.E;
+  const Vector3d& p = X.p;
+  sum.m += child.m;
+  sum.h += h + child.m * p;
+  sum.I += I +
+           (child.m * p.squaredNorm() + 2 * p.dot(h)) * Matrix3d::Identity() -
+           child.m * p * p.transpose() - h * p.transpose() - p * h.transpose();
 }
 
 }  // namespace
@@ -67,18 +79,17 @@ TreeDynamics::TreeDynamics(std::vector<TreeBody> bodies, const Eigen::Vector3d& 
                                   "'s mobilities do not follow its predecessor's");
     }
     n_ += dofs(k);
-    inertia_.push_back(spatial_inertia(b.mass_kg, b.p_BoBcm_B, b.I_Bcm_B));
+    Inertia I;
+    I.m = b.mass_kg;
+    I.h = b.mass_kg * b.p_BoBcm_B;
+    const Vector3d& c = b.p_BoBcm_B;
+    I.I = b.I_Bcm_B + b.mass_kg * (c.squaredNorm() * Matrix3d::Identity() - c * c.transpose());
+    inertia_.push_back(I);
     Eigen::Matrix<double, 6, 2> S = Eigen::Matrix<double, 6, 2>::Zero();
     switch (b.kind) {
-      case MobilizerKind::kPin:
-        S(2, 0) = 1;
-        break;
-      case MobilizerKind::kSlider:
-        S(3, 0) = 1;
-        break;
-      case MobilizerKind::kUniversal:
-        S(1, 1) = 1;
-        break;  // column 0 depends on q
+      case MobilizerKind::kPin: S(2, 0) = 1; break;
+      case MobilizerKind::kSlider: S(3, 0) = 1; break;
+      case MobilizerKind::kUniversal: S(1, 1) = 1; break;  // column 0 depends on q
     }
     S_.push_back(S);
   }
@@ -95,17 +106,18 @@ TreeDynamics::TreeDynamics(std::vector<TreeBody> bodies, const Eigen::Vector3d& 
   M_.setZero(n_, n_);
   b_.setZero(n_);
   free_.reserve(static_cast<std::size_t>(n_));
+  factored_locks_.reserve(static_cast<std::size_t>(n_));
 }
 
-void TreeDynamics::update(const Vector& q, const Vector& u) {
+void TreeDynamics::update_bias(const Vector& q, const Vector& u) {
   const std::size_t count = bodies_.size();
   // Outward: transforms, velocities, velocity-product accelerations plus
   // gravity (the ground accelerates upwards at -g), body forces.
   for (std::size_t k = 0; k < count; ++k) {
     const TreeBody& body = bodies_[k];
     const int i = body.first_mobility;
-    Eigen::Matrix3d R_FM = Eigen::Matrix3d::Identity();
-    Eigen::Vector3d p_FM = Eigen::Vector3d::Zero();
+    Matrix3d R_FM = Matrix3d::Identity();
+    Vector3d p_FM = Vector3d::Zero();
     Vector6 vJ = Vector6::Zero(), cJ = Vector6::Zero();
     switch (body.kind) {
       case MobilizerKind::kPin: {
@@ -122,10 +134,7 @@ void TreeDynamics::update(const Vector& q, const Vector& u) {
         // R_FM = Rx(q0) Ry(q1); in M the rates turn about (c1, 0, s1) and y.
         const double c0 = std::cos(q[i]), s0 = std::sin(q[i]);
         const double c1 = std::cos(q[i + 1]), s1 = std::sin(q[i + 1]);
-        Eigen::Matrix3d Rx, Ry;
-        Rx << 1, 0, 0, 0, c0, -s0, 0, s0, c0;
-        Ry << c1, 0, s1, 0, 1, 0, -s1, 0, c1;
-        R_FM = Rx * Ry;
+        R_FM << c1, 0, s1, s0 * s1, c0, -s0 * c1, -c0 * s1, s0, c0 * c1;
         S_[k](0, 0) = c1;
         S_[k](2, 0) = s1;
         vJ.head<3>() << c1 * u[i], u[i + 1], s1 * u[i];
@@ -134,68 +143,79 @@ void TreeDynamics::update(const Vector& q, const Vector& u) {
         break;
       }
     }
-    const Eigen::Matrix3d R_PC = body.X_PF.linear() * R_FM;
-    const Eigen::Vector3d p_PC = body.X_PF.translation() + body.X_PF.linear() * p_FM;
-    X_[k] = motion_transform(R_PC, p_PC);
+    Transform& X = X_[k];
+    X.E.noalias() = R_FM.transpose() * body.X_PF.linear().transpose();
+    X.p = body.X_PF.translation() + body.X_PF.linear() * p_FM;
     if (body.parent < 0) {
       Vector6 a0;
       a0 << 0, 0, 0, -g_G_;
       v_[k] = vJ;
-      a_[k] = X_[k] * a0 + cJ;
+      a_[k] = to_body(X, a0) + cJ;
     } else {
       const auto p = static_cast<std::size_t>(body.parent);
-      v_[k] = X_[k] * v_[p] + vJ;
-      a_[k] = X_[k] * a_[p] + cJ + cross_motion(v_[k], vJ);
+      v_[k] = to_body(X, v_[p]) + vJ;
+      a_[k] = to_body(X, a_[p]) + cJ + cross_motion(v_[k], vJ);
     }
-    f_[k] = inertia_[k] * a_[k] + cross_force(v_[k], inertia_[k] * v_[k]);
-    composite_[k] = inertia_[k];
+    f_[k] = times(inertia_[k], a_[k]) + cross_force(v_[k], times(inertia_[k], v_[k]));
   }
-  // Inward: bias forces and composite inertias.
+  // Inward: bias forces.
   for (std::size_t k = count; k-- > 0;) {
     const TreeBody& body = bodies_[k];
     const int d = dofs(k);
-    b_.segment(body.first_mobility, d) = S_[k].leftCols(d).transpose() * f_[k];
-    if (body.parent >= 0) {
-      const auto p = static_cast<std::size_t>(body.parent);
-      f_[p] += X_[k].transpose() * f_[k];
-      composite_[p] += X_[k].transpose() * composite_[k] * X_[k];
-    }
+    for (int c = 0; c < d; ++c) b_[body.first_mobility + c] = S_[k].col(c).dot(f_[k]);
+    if (body.parent >= 0) f_[static_cast<std::size_t>(body.parent)] += to_parent(X_[k], f_[k]);
   }
-  // Mass matrix, block by block along each body's path to the ground.
+}
+
+void TreeDynamics::update_mass_matrix() {
+  const std::size_t count = bodies_.size();
+  for (std::size_t k = 0; k < count; ++k) composite_[k] = inertia_[k];
+  for (std::size_t k = count; k-- > 0;) {
+    const int p = bodies_[k].parent;
+    if (p >= 0) add_to_parent(X_[k], composite_[k], composite_[static_cast<std::size_t>(p)]);
+  }
+  // Column by column along each body's path to the ground.
+  factored_ = false;
   for (std::size_t k = 0; k < count; ++k) {
     const int d = dofs(k);
     const int i = bodies_[k].first_mobility;
-    Eigen::Matrix<double, 6, 2> F = Eigen::Matrix<double, 6, 2>::Zero();
-    F.leftCols(d) = composite_[k] * S_[k].leftCols(d);
-    M_.block(i, i, d, d) = S_[k].leftCols(d).transpose() * F.leftCols(d);
-    std::size_t j = k;
-    while (bodies_[j].parent >= 0) {
-      F.leftCols(d) = X_[j].transpose() * F.leftCols(d);
-      j = static_cast<std::size_t>(bodies_[j].parent);
-      const int dj = dofs(j);
-      const int ij = bodies_[j].first_mobility;
-      M_.block(ij, i, dj, d) = S_[j].leftCols(dj).transpose() * F.leftCols(d);
-      M_.block(i, ij, d, dj) = M_.block(ij, i, dj, d).transpose();
+    for (int c = 0; c < d; ++c) {
+      Vector6 F = times(composite_[k], S_[k].col(c));
+      for (int r = 0; r < d; ++r) M_(i + r, i + c) = S_[k].col(r).dot(F);
+      std::size_t j = k;
+      while (bodies_[j].parent >= 0) {
+        F = to_parent(X_[j], F);
+        j = static_cast<std::size_t>(bodies_[j].parent);
+        const int ij = bodies_[j].first_mobility;
+        for (int r = 0; r < dofs(j); ++r) {
+          M_(ij + r, i + c) = M_(i + c, ij + r) = S_[j].col(r).dot(F);
+        }
+      }
     }
   }
 }
 
 void TreeDynamics::accelerations(const Vector& f, const std::vector<bool>& locked, Vector& udot,
                                  Vector& lock_force) {
-  free_.clear();
-  for (int i = 0; i < n_; ++i) {
-    if (!locked[static_cast<std::size_t>(i)]) free_.push_back(i);
+  if (!factored_ || locked != factored_locks_) {
+    free_.clear();
+    for (int i = 0; i < n_; ++i) {
+      if (!locked[static_cast<std::size_t>(i)]) free_.push_back(i);
+    }
+    const auto nf = static_cast<int>(free_.size());
+    M_free_.resize(nf, nf);
+    for (int r = 0; r < nf; ++r) {
+      for (int c = 0; c < nf; ++c) M_free_(r, c) = M_(free_[r], free_[c]);
+    }
+    if (nf > 0) llt_.compute(M_free_);
+    factored_locks_ = locked;
+    factored_ = true;
   }
   const auto nf = static_cast<int>(free_.size());
-  M_free_.resize(nf, nf);
   rhs_free_.resize(nf);
-  for (int r = 0; r < nf; ++r) {
-    rhs_free_[r] = f[free_[r]] - b_[free_[r]];
-    for (int c = 0; c < nf; ++c) M_free_(r, c) = M_(free_[r], free_[c]);
-  }
+  for (int r = 0; r < nf; ++r) rhs_free_[r] = f[free_[r]] - b_[free_[r]];
   udot.setZero(n_);
   if (nf > 0) {
-    llt_.compute(M_free_);
     llt_.solveInPlace(rhs_free_);
     for (int r = 0; r < nf; ++r) udot[free_[r]] = rhs_free_[r];
   }

@@ -179,6 +179,9 @@ class Twin::Impl {
   std::vector<bool> locked_u_;
   std::vector<int> joint_u_;
   int swing_u_ = -1;
+  /// Physics steps the fast path has used the current mass matrix for; a
+  /// negative count asks for a new one.
+  long mass_matrix_age_ = -1;
 
   double position(std::size_t axis) const {
     double q = 0;
@@ -250,7 +253,13 @@ class Twin::Impl {
   /// udot_ and lock_force_ for the coordinates, forces f_ and locks.
   void dynamics() {
     if (p_.integration == Integration::kFast) {
-      tree_->update(q_, u_);
+      tree_->update_bias(q_, u_);
+      const long refresh = std::max(1L, std::lround(p_.mass_matrix_refresh_s / p_.physics_step_s));
+      if (mass_matrix_age_ < 0 || mass_matrix_age_ >= refresh) {
+        tree_->update_mass_matrix();
+        mass_matrix_age_ = 0;
+      }
+      ++mass_matrix_age_;
       tree_->accelerations(f_, locked_u_, udot_, lock_force_);
       return;
     }
@@ -438,6 +447,7 @@ double Twin::link_inertia(std::size_t axis) const {
   double inertia = 0;
   if (parameters_.integration == Integration::kFast) {
     m.set_forces({});
+    m.mass_matrix_age_ = -1;  // at this configuration
     m.dynamics();
     TreeDynamics::Vector e = TreeDynamics::Vector::Zero(m.u_.size());
     for (std::size_t j : m.axis_joints_[axis]) e[m.joint_u_[j]] = 1;
@@ -523,8 +533,9 @@ void Twin::advance(long steps) {
   TwinState& s = state_;
   // A new payload mass (picked up or set down): the panel's body changes.
   if (m.built_payload_kg_ != m.payload_kg_) m.build(m.payload_kg_);
-  // The Simbody state mirrors TwinState; write it once, then step on it.
+  // The coordinates mirror TwinState: write them once, then step on them.
   m.write(s);
+  m.mass_matrix_age_ = -1;  // a new mass matrix at the start of every call
   double extension = 0;
   for (long step = 0; step < steps && !s.fault; ++step) {
     extension = m.position(2);

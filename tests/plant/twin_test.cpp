@@ -76,34 +76,40 @@ TEST(Twin, HoldingEffortsMatchTheStaticsOfTheMultibodyModel) {
 }
 
 TEST(Twin, FreeMotionConservesEnergyToIntegratorTolerance) {
-  auto drift = [](double h) {
-    TwinParameters p = parameters();
-    p.physics_step_s = h;
-    p.section_coupling_damping = 0;
-    for (AxisParameters& a : p.axes) {
-      a.friction = a.backlash = false;  // the crane keeps its brake: a lock does no work
-      a.motor_damping = a.link_damping = a.hydraulic_stiffness = a.hydraulic_damping = 0;
-    }
-    Twin twin(urdf(), p);
-    twin.set_configuration({0.2, 0.6, 3.0, 0.0, 0.0, 0.0, 2.0}, 0.0);
-    TwinState s = twin.state();
-    s.effort.fill(0.0);  // actuators off: the machine moves under gravity alone
-    s.stuck.fill(false);
-    s.stuck[kCrane] = true;
-    twin.set_state(s);
-    const double e0 = twin.mechanical_energy();
-    double worst = 0;
-    const long steps = static_cast<long>(std::lround(0.5 / h));
-    for (long k = 0; k < steps; k += steps / 50) {
-      twin.advance(steps / 50);
-      worst = std::max(worst, std::abs(twin.mechanical_energy() - e0));
-    }
-    return worst;
-  };
-  const double coarse = drift(1e-3);
-  const double fine = drift(2.5e-4);
-  EXPECT_LT(fine, coarse / 3);  // first-order integrator: error ~ h
-  EXPECT_LT(fine, 1e-4 * 1e6);  // < 100 J against ~1e6 J of potential energy exchanged
+  // Both integrations; the fast one's mass matrix is held for 5 steps (as
+  // at 2 ms / 10 ms), so that its error, too, scales with h.
+  for (const Integration integration : {Integration::kFast, Integration::kReference}) {
+    auto drift = [integration](double h) {
+      TwinParameters p = parameters();
+      p.physics_step_s = h;
+      p.integration = integration;
+      p.mass_matrix_refresh_s = 5 * h;
+      p.section_coupling_damping = 0;
+      for (AxisParameters& a : p.axes) {
+        a.friction = a.backlash = false;  // the crane keeps its brake: a lock does no work
+        a.motor_damping = a.link_damping = a.hydraulic_stiffness = a.hydraulic_damping = 0;
+      }
+      Twin twin(urdf(), p);
+      twin.set_configuration({0.2, 0.6, 3.0, 0.0, 0.0, 0.0, 2.0}, 0.0);
+      TwinState s = twin.state();
+      s.effort.fill(0.0);  // actuators off: the machine moves under gravity alone
+      s.stuck.fill(false);
+      s.stuck[kCrane] = true;
+      twin.set_state(s);
+      const double e0 = twin.mechanical_energy();
+      double worst = 0;
+      const long steps = static_cast<long>(std::lround(0.5 / h));
+      for (long k = 0; k < steps; k += steps / 50) {
+        twin.advance(steps / 50);
+        worst = std::max(worst, std::abs(twin.mechanical_energy() - e0));
+      }
+      return worst;
+    };
+    const double coarse = drift(1e-3);
+    const double fine = drift(2.5e-4);
+    EXPECT_LT(fine, coarse / 3);  // first-order integrator: error ~ h
+    EXPECT_LT(fine, 1e-4 * 1e6);  // < 100 J against ~1e6 J of potential energy exchanged
+  }
 }
 
 TEST(Twin, TwoInertiaNaturalFrequency) {

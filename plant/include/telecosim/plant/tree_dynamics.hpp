@@ -61,7 +61,15 @@ class TreeDynamics {
   [[nodiscard]] const std::vector<TreeBody>& bodies() const { return bodies_; }
 
   /// Kinematics, mass matrix and bias at (q, u); no allocation.
-  void update(const Vector& q, const Vector& u);
+  void update(const Vector& q, const Vector& u) {
+    update_bias(q, u);
+    update_mass_matrix();
+  }
+  /// Kinematics and bias only (RNEA, O(n)): the mass matrix stays what the
+  /// last update_mass_matrix() made of an earlier configuration.
+  void update_bias(const Vector& q, const Vector& u);
+  /// The mass matrix (CRBA) at the configuration of the last update_bias().
+  void update_mass_matrix();
   [[nodiscard]] const Matrix& mass_matrix() const { return M_; }
   /// b such that M udot + b = f (f the applied mobility forces).
   [[nodiscard]] const Vector& bias() const { return b_; }
@@ -69,7 +77,8 @@ class TreeDynamics {
   /// Accelerations for the applied mobility forces f with the mobilities
   /// marked in `locked` held (udot = 0 there), after update(). The lock
   /// forces (what each lock applies, 0 on free mobilities) go to
-  /// `lock_force`. No allocation once the sizes are set.
+  /// `lock_force`. The factorisation of the free block is reused until the
+  /// mass matrix or the lock set changes. No allocation.
   void accelerations(const Vector& f, const std::vector<bool>& locked, Vector& udot,
                      Vector& lock_force);
 
@@ -78,21 +87,39 @@ class TreeDynamics {
   /// be zero on the locked ones.
   [[nodiscard]] double effective_inertia(const Vector& e) const;
 
+  /// A rigid body's inertia about a frame's origin, in its axes: mass m,
+  /// first moment h = m c, second moment I (about the origin).
+  struct Inertia {
+    double m = 0;
+    Eigen::Vector3d h = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
+  };
+  /// Parent -> body: E rotates parent coordinates into the body's, p is the
+  /// body's origin in the parent's coordinates.
+  struct Transform {
+    Eigen::Matrix3d E = Eigen::Matrix3d::Identity();
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  };
+
  private:
   int dofs(std::size_t k) const { return bodies_[k].kind == MobilizerKind::kUniversal ? 2 : 1; }
 
   std::vector<TreeBody> bodies_;
   Eigen::Vector3d g_G_;
   int n_ = 0;
-  // Per body: spatial inertia about its origin (constant), the motion
-  // transform parent -> body (6x6), its motion subspace and velocity.
-  std::vector<Matrix6> inertia_, X_, composite_;
+  // Per body: inertia (constant) and composite inertia, the transform from
+  // the parent, the motion subspace (columns beyond dofs() unused), velocity,
+  // bias acceleration and force.
+  std::vector<Inertia> inertia_, composite_;
+  std::vector<Transform> X_;
   std::vector<Eigen::Matrix<double, 6, 2>> S_;
   std::vector<Vector6> v_, a_, f_;
   Matrix M_;
   Vector b_;
   // The reduced system of the free mobilities, kept for effective_inertia.
   std::vector<int> free_;
+  std::vector<bool> factored_locks_;
+  bool factored_ = false;
   Matrix M_free_;
   Vector rhs_free_;
   Eigen::LLT<Matrix> llt_;

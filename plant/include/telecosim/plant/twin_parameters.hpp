@@ -77,6 +77,10 @@ enum class Integration {
 struct TwinParameters {
   double physics_step_s = 1e-3;
   Integration integration = Integration::kFast;
+  /// Fast integration: the mass matrix (which moves with the configuration
+  /// only) is recomputed at the start of every advance() and at least this
+  /// often; the bias forces are exact every physics step.
+  double mass_matrix_refresh_s = 0.01;
   /// Spring-damper that keeps the sections of a multi-joint axis (the
   /// telescope) moving together: q_k - q_first is pulled to 0 [N/m, N.s/m].
   double section_coupling_stiffness = 1e8;
