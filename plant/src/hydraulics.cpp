@@ -44,6 +44,12 @@ double ActuatorParameters::displacement(double q, int dir) const {
   return (dir >= 0 ? bore_area_m2 : annulus_area_m2) * lever_arm(q);
 }
 
+ActuatorParameters::Displacements ActuatorParameters::displacements(double q) const {
+  if (kind == Kind::kMotor) return {motor_displacement, motor_displacement};
+  const double arm = lever_arm(q);
+  return {bore_area_m2 * arm, annulus_area_m2 * arm};
+}
+
 EffortStep step_effort(double effort, int dir, double flow_speed, double actuator_speed,
                        double stiffness, double h, double relief_effort, double rate_limit,
                        double port_positive, double port_negative) {

@@ -8,7 +8,10 @@ namespace telecosim::plant {
 double sliding_friction(const FrictionParameters& p, double v) {
   if (v == 0) return 0;
   const double sign = v > 0 ? 1.0 : -1.0;
-  const double stribeck = std::exp(-std::pow(std::abs(v) / p.stribeck_speed, p.stribeck_exponent));
+  const double x = std::abs(v) / p.stribeck_speed;
+  // exp(-x^delta); delta = 2 (Gaussian, the default) without pow.
+  const double stribeck =
+      std::exp(-(p.stribeck_exponent == 2 ? x * x : std::pow(x, p.stribeck_exponent)));
   return -(p.coulomb_effort + (p.static_effort - p.coulomb_effort) * stribeck) * sign -
          p.viscous * v;
 }

@@ -275,6 +275,7 @@ TreeDynamics MultibodyModel::tree() const {
     t.parent = owner[parent];
     t.first_mobility = b.getFirstUIndex(state);
     t.X_PF = X_OwnerF;
+    t.X_MB = X_MB;
     owner[k] = static_cast<int>(bodies.size());
     X_OwnerB[k] = X_MB;
     bodies.push_back(t);

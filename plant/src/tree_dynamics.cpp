@@ -60,8 +60,7 @@ void add_to_parent(const Transform& X, const Inertia& child, Inertia& sum) {
   const Vector3d& p = X.p;
   sum.m += child.m;
   sum.h += h + child.m * p;
-  sum.I += I +
-           (child.m * p.squaredNorm() + 2 * p.dot(h)) * Matrix3d::Identity() -
+  sum.I += I + (child.m * p.squaredNorm() + 2 * p.dot(h)) * Matrix3d::Identity() -
            child.m * p * p.transpose() - h * p.transpose() - p * h.transpose();
 }
 
@@ -87,9 +86,15 @@ TreeDynamics::TreeDynamics(std::vector<TreeBody> bodies, const Eigen::Vector3d& 
     inertia_.push_back(I);
     Eigen::Matrix<double, 6, 2> S = Eigen::Matrix<double, 6, 2>::Zero();
     switch (b.kind) {
-      case MobilizerKind::kPin: S(2, 0) = 1; break;
-      case MobilizerKind::kSlider: S(3, 0) = 1; break;
-      case MobilizerKind::kUniversal: S(1, 1) = 1; break;  // column 0 depends on q
+      case MobilizerKind::kPin:
+        S(2, 0) = 1;
+        break;
+      case MobilizerKind::kSlider:
+        S(3, 0) = 1;
+        break;
+      case MobilizerKind::kUniversal:
+        S(1, 1) = 1;
+        break;  // column 0 depends on q
     }
     S_.push_back(S);
   }
@@ -109,43 +114,64 @@ TreeDynamics::TreeDynamics(std::vector<TreeBody> bodies, const Eigen::Vector3d& 
   factored_locks_.reserve(static_cast<std::size_t>(n_));
 }
 
-void TreeDynamics::update_bias(const Vector& q, const Vector& u) {
-  const std::size_t count = bodies_.size();
-  // Outward: transforms, velocities, velocity-product accelerations plus
-  // gravity (the ground accelerates upwards at -g), body forces.
-  for (std::size_t k = 0; k < count; ++k) {
+void TreeDynamics::update_kinematics(const Vector& q) {
+  for (std::size_t k = 0; k < bodies_.size(); ++k) {
     const TreeBody& body = bodies_[k];
     const int i = body.first_mobility;
     Matrix3d R_FM = Matrix3d::Identity();
     Vector3d p_FM = Vector3d::Zero();
-    Vector6 vJ = Vector6::Zero(), cJ = Vector6::Zero();
     switch (body.kind) {
       case MobilizerKind::kPin: {
         const double c = std::cos(q[i]), s = std::sin(q[i]);
         R_FM << c, -s, 0, s, c, 0, 0, 0, 1;
-        vJ(2) = u[i];
         break;
       }
       case MobilizerKind::kSlider:
         p_FM.x() = q[i];
-        vJ(3) = u[i];
         break;
       case MobilizerKind::kUniversal: {
-        // R_FM = Rx(q0) Ry(q1); in M the rates turn about (c1, 0, s1) and y.
+        // R_FM = Rx(q0) Ry(q1); in M the first rate turns about (c1, 0, s1).
         const double c0 = std::cos(q[i]), s0 = std::sin(q[i]);
         const double c1 = std::cos(q[i + 1]), s1 = std::sin(q[i + 1]);
         R_FM << c1, 0, s1, s0 * s1, c0, -s0 * c1, -c0 * s1, s0, c0 * c1;
         S_[k](0, 0) = c1;
         S_[k](2, 0) = s1;
-        vJ.head<3>() << c1 * u[i], u[i + 1], s1 * u[i];
-        // d/dt of the first column times its rate.
-        cJ.head<3>() << -s1 * u[i + 1] * u[i], 0, c1 * u[i + 1] * u[i];
         break;
       }
     }
     Transform& X = X_[k];
     X.E.noalias() = R_FM.transpose() * body.X_PF.linear().transpose();
     X.p = body.X_PF.translation() + body.X_PF.linear() * p_FM;
+  }
+}
+
+Eigen::Isometry3d TreeDynamics::pose_in_ground(std::size_t k) const {
+  Eigen::Isometry3d X_GK = Eigen::Isometry3d::Identity();
+  for (int j = static_cast<int>(k); j >= 0; j = bodies_[static_cast<std::size_t>(j)].parent) {
+    const Transform& X = X_[static_cast<std::size_t>(j)];
+    Eigen::Isometry3d X_PJ = Eigen::Isometry3d::Identity();
+    X_PJ.linear() = X.E.transpose();
+    X_PJ.translation() = X.p;
+    X_GK = X_PJ * X_GK;
+  }
+  return X_GK;
+}
+
+void TreeDynamics::update_bias(const Vector& q, const Vector& u) {
+  update_kinematics(q);
+  const std::size_t count = bodies_.size();
+  // Outward: velocities, velocity-product accelerations plus gravity (the
+  // ground accelerates upwards at -g), body forces.
+  for (std::size_t k = 0; k < count; ++k) {
+    const TreeBody& body = bodies_[k];
+    const int i = body.first_mobility;
+    const Transform& X = X_[k];
+    Vector6 vJ = S_[k].col(0) * u[i], cJ = Vector6::Zero();
+    if (body.kind == MobilizerKind::kUniversal) {
+      vJ += S_[k].col(1) * u[i + 1];
+      // d/dt of the first column (c1, 0, s1) times its rate.
+      cJ.head<3>() << -S_[k](2, 0) * u[i + 1] * u[i], 0, S_[k](0, 0) * u[i + 1] * u[i];
+    }
     if (body.parent < 0) {
       Vector6 a0;
       a0 << 0, 0, 0, -g_G_;

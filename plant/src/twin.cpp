@@ -97,6 +97,11 @@ class Twin::Impl {
     joint_u_.clear();
     for (std::size_t j = 0; j < robot_.joints.size(); ++j) joint_u_.push_back(model_->mobility(j));
     swing_u_ = model_->swing_body() ? model_->swing_body()->getFirstUIndex(state_) : -1;
+    for (std::size_t k = 0; k < tree_->bodies().size(); ++k) {
+      const int first = tree_->bodies()[k].first_mobility;
+      if (first == swing_u_) swing_tree_body_ = k;
+      if (cable_joint_ && first == joint_u_[*cable_joint_]) hook_tree_body_ = k;
+    }
     locked_.fill(false);
     built_payload_kg_ = payload_kg;
     if (cable_joint_) hanging_ = hanging_body(payload_kg);
@@ -179,6 +184,7 @@ class Twin::Impl {
   std::vector<bool> locked_u_;
   std::vector<int> joint_u_;
   int swing_u_ = -1;
+  std::size_t swing_tree_body_ = 0, hook_tree_body_ = 0;  ///< with a cable
   /// Physics steps the fast path has used the current mass matrix for; a
   /// negative count asks for a new one.
   long mass_matrix_age_ = -1;
@@ -501,28 +507,48 @@ PayloadReport Twin::payload() const {
   PayloadReport r;
   if (!m.cable_joint_) return r;
   m.write(state_);
-  m.sync_simbody();
-  m.model_->system().realize(m.state_, SimTK::Stage::Position);
+  // The hook's body frame and the swing's frame C and inboard frame F, in
+  // ground.
+  Eigen::Isometry3d X_GHook;
+  Eigen::Matrix3d R_GC, R_GF;
+  if (parameters_.integration == Integration::kFast) {
+    m.tree_->update_kinematics(m.q_);
+    const TreeBody& swing = m.tree_->bodies()[m.swing_tree_body_];
+    const Eigen::Isometry3d X_GC = m.tree_->pose_in_ground(m.swing_tree_body_);
+    R_GC = X_GC.linear();
+    R_GF = (m.tree_->pose_in_ground(static_cast<std::size_t>(swing.parent)) * swing.X_PF).linear();
+    X_GHook =
+        m.tree_->pose_in_ground(m.hook_tree_body_) * m.tree_->bodies()[m.hook_tree_body_].X_MB;
+  } else {
+    m.sync_simbody();
+    m.model_->system().realize(m.state_, SimTK::Stage::Position);
+    auto to_eigen = [](const SimTK::Rotation& R) {
+      Eigen::Matrix3d e;
+      for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) e(i, j) = R.asMat33()(i, j);
+      }
+      return e;
+    };
+    const SimTK::MobilizedBody& swing = *m.model_->swing_body();
+    R_GC = to_eigen(swing.getBodyRotation(m.state_));
+    R_GF = to_eigen(swing.getParentMobilizedBody().getBodyRotation(m.state_) *
+                    swing.getInboardFrame(m.state_).R());
+    const SimTK::Transform& X = m.model_->joint_body(*m.cable_joint_).getBodyTransform(m.state_);
+    X_GHook.linear() = to_eigen(X.R());
+    X_GHook.translation() = Eigen::Vector3d(X.p()[0], X.p()[1], X.p()[2]);
+  }
   const JointDescription& cable = m.robot_.joints[*m.cable_joint_];
-  const SimTK::MobilizedBody& hook = m.model_->joint_body(*m.cable_joint_);
-  const Eigen::Vector3d p_panel = m.p_.payload.hook_to_panel_centre_m * cable.axis_J;
-  const SimTK::Vec3 p_W = hook.findStationLocationInGround(
-      m.state_, SimTK::Vec3(p_panel.x(), p_panel.y(), p_panel.z()));
-  r.p_WPanel_W = {p_W[0], p_W[1], p_W[2]};
+  const Eigen::Vector3d p_W = X_GHook * (m.p_.payload.hook_to_panel_centre_m * cable.axis_J);
+  r.p_WPanel_W = {p_W.x(), p_W.y(), p_W.z()};
   // The cable hangs along -z of the swing frame; tilt it from the vertical
   // in the jib's heading (the swing's inboard frame x, made horizontal).
-  const SimTK::MobilizedBody& swing = *m.model_->swing_body();
-  const SimTK::Rotation& R_GC = swing.getBodyRotation(m.state_);
-  const SimTK::Rotation R_GF = swing.getParentMobilizedBody().getBodyRotation(m.state_) *
-                               swing.getInboardFrame(m.state_).R();
-  const SimTK::Vec3 down = -R_GC.z();
-  SimTK::Vec3 along = R_GF.x();
-  along[2] = 0;
-  if (along.norm() < 1e-9) along = SimTK::Vec3(1, 0, 0);  // jib vertical: any heading
-  along = along.normalize();
-  const SimTK::Vec3 across(-along[1], along[0], 0);
-  r.sway_along_jib_rad = std::atan2(~down * along, -down[2]);
-  r.sway_across_jib_rad = std::atan2(~down * across, -down[2]);
+  const Eigen::Vector3d down = -R_GC.col(2);
+  Eigen::Vector3d along(R_GF(0, 0), R_GF(1, 0), 0);
+  if (along.norm() < 1e-9) along = Eigen::Vector3d::UnitX();  // jib vertical: any heading
+  along.normalize();
+  const Eigen::Vector3d across(-along.y(), along.x(), 0);
+  r.sway_along_jib_rad = std::atan2(down.dot(along), -down.z());
+  r.sway_across_jib_rad = std::atan2(down.dot(across), -down.z());
   return r;
 }
 
@@ -546,6 +572,7 @@ void Twin::advance(long steps) {
     std::array<double, kTwinAxes> static_limit{};
     std::array<double, kTwinAxes> command{};
     std::array<double, kTwinAxes> actuator_x{};
+    std::array<ActuatorParameters::Displacements, kTwinAxes> k{};  ///< at actuator_x
     std::array<FlowDemand, kTwinAxes> demand{};
     std::array<double, kTwinAxes> actuator{};  ///< column effort + valve damping
     // The supply: every open valve's flow and load pressure.
@@ -553,11 +580,12 @@ void Twin::advance(long steps) {
       const AxisParameters& p = parameters_.axes[a];
       command[a] = drive_fraction(quantise_drive(m.command_[a]));
       actuator_x[a] = p.compliance ? s.motor_position[a] : m.position(a);
+      k[a] = p.actuator.displacements(actuator_x[a]);
       const int dir = direction(command[a]);
       if (dir == 0) continue;
       demand[a].flow_m3_s = std::abs(command[a]) * p.actuator.valve_flow_m3_s;
       demand[a].load_pressure_Pa =
-          load_pressure(pump, s.effort[a], dir, p.actuator.displacement(actuator_x[a], dir));
+          load_pressure(pump, s.effort[a], dir, dir > 0 ? k[a].up : k[a].down);
     }
     m.hydraulics_.supply = share_flow(pump, demand.data(), demand.size());
     for (std::size_t a = 0; a < kTwinAxes; ++a) {
@@ -567,9 +595,8 @@ void Twin::advance(long steps) {
       // Hydraulics: the oil column's effort follows the granted flow, up to
       // relief (eq. 4a as a consequence), rate-limited (4b).
       const int dir = direction(command[a]);
-      const double x = actuator_x[a];
-      const double k_up = p.actuator.displacement(x, 1);
-      const double k_down = p.actuator.displacement(x, -1);
+      const double k_up = k[a].up;
+      const double k_down = k[a].down;
       const double k_in = dir >= 0 ? k_up : k_down;
       const double flow_speed = m.hydraulics_.supply.sharing * demand[a].flow_m3_s / k_in;
       const double v_motor = p.compliance ? s.motor_velocity[a] : v;
@@ -635,7 +662,7 @@ void Twin::advance(long steps) {
       if (p.actuator.kind == ActuatorParameters::Kind::kCylinder && dir != 0 &&
           dir == -s.holding_side[a]) {
         const double limit = dir * m.hydraulics_.supply.sharing * demand[a].flow_m3_s /
-                             p.actuator.displacement(actuator_x[a], dir);
+                             (dir > 0 ? k[a].up : k[a].down);
         if (dir * (s.motor_velocity[a] - limit) > 0) {
           s.effort[a] += p.motor_inertia * (limit - s.motor_velocity[a]) / h;
           s.motor_velocity[a] = limit;
@@ -694,7 +721,7 @@ void Twin::advance(long steps) {
       // Stall: commanded but slower than 2 % of the valve's speed.
       const int dir = direction(command[a]);
       const double valve_speed =
-          dir == 0 ? 0.0 : demand[a].flow_m3_s / p.actuator.displacement(actuator_x[a], dir);
+          dir == 0 ? 0.0 : demand[a].flow_m3_s / (dir > 0 ? k[a].up : k[a].down);
       if (std::abs(command[a]) > 0.05 && std::abs(v_now) < 0.02 * valve_speed) {
         s.stall_time_s[a] += h;
       } else {

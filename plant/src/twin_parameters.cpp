@@ -175,8 +175,8 @@ TwinParameters load_twin_parameters(
   const Reader r(file);
   TwinParameters t;
   r.only(root, {"physics_step_s", "integration", "mass_matrix_refresh_s",
-                "section_coupling_stiffness_N_m",
-                "section_coupling_damping_Ns_m", "hydraulics", "payload", "axes"});
+                "section_coupling_stiffness_N_m", "section_coupling_damping_Ns_m", "hydraulics",
+                "payload", "axes"});
   if (root["mass_matrix_refresh_s"]) {
     t.mass_matrix_refresh_s = r.positive(root, "mass_matrix_refresh_s");
   }

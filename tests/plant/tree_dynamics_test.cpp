@@ -69,6 +69,34 @@ TEST(TreeDynamics, MassMatrixAndBiasEqualSimbodysAtRandomStates) {
   }
 }
 
+TEST(TreeDynamics, BodyPosesEqualSimbodys) {
+  auto model = telehandler_with_panel();
+  TreeDynamics tree = model->tree();
+  SimTK::State s = model->make_state();
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> angle(-1.2, 1.2);
+  Vector q(s.getNQ());
+  for (int i = 0; i < s.getNQ(); ++i) s.updQ()[i] = q[i] = angle(rng);
+  model->system().realize(s, SimTK::Stage::Position);
+  tree.update_kinematics(q);
+  int compared = 0;
+  for (SimTK::MobilizedBodyIndex b(1); b < model->matter().getNumBodies(); ++b) {
+    const SimTK::MobilizedBody& body = model->matter().getMobilizedBody(b);
+    for (std::size_t k = 0; k < tree.bodies().size(); ++k) {
+      if (body.getNumU(s) == 0 || tree.bodies()[k].first_mobility != body.getFirstUIndex(s))
+        continue;
+      const Eigen::Isometry3d X = tree.pose_in_ground(k) * tree.bodies()[k].X_MB;
+      const SimTK::Transform& Y = body.getBodyTransform(s);
+      for (int i = 0; i < 3; ++i) {
+        EXPECT_NEAR(X.translation()[i], Y.p()[i], 1e-12) << "body " << k;
+        for (int j = 0; j < 3; ++j) EXPECT_NEAR(X.linear()(i, j), Y.R().asMat33()(i, j), 1e-12);
+      }
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, static_cast<int>(tree.bodies().size()));
+}
+
 TEST(TreeDynamics, LockedMobilitiesStayStillAndTheirLocksCarryTheRest) {
   auto model = telehandler_with_panel();
   TreeDynamics tree = model->tree();

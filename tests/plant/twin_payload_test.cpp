@@ -158,6 +158,24 @@ TEST(Payload, SlewingExcitesSwayThatDecaysWithTheStatedDamping) {
   EXPECT_NEAR(ratio, std::exp(-kPi * zeta / std::sqrt(1 - zeta * zeta)), 0.002);
 }
 
+TEST(Payload, BothIntegrationsReportTheSameSwayAndPanelPosition) {
+  TwinParameters fast = parameters(), reference = parameters();
+  fast.integration = Integration::kFast;
+  reference.integration = Integration::kReference;
+  Twin a(urdf(), fast), b(urdf(), reference);
+  a.set_configuration({0.4, 0.5, 3.0, 0.2, 0.3, 0.1, 2.0}, 300.0);
+  b.set_configuration({0.4, 0.5, 3.0, 0.2, 0.3, 0.1, 2.0}, 300.0);
+  TwinState s = a.state();
+  s.swing_q = {0.12, -0.07};
+  a.set_state(s);
+  b.set_state(s);
+  const PayloadReport x = a.payload(), y = b.payload();
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(x.p_WPanel_W[k], y.p_WPanel_W[k], 1e-12);
+  EXPECT_NEAR(x.sway_along_jib_rad, y.sway_along_jib_rad, 1e-12);
+  EXPECT_NEAR(x.sway_across_jib_rad, y.sway_across_jib_rad, 1e-12);
+  EXPECT_GT(std::abs(x.sway_across_jib_rad), 0.01);
+}
+
 TEST(Payload, ItsInertiaLowersTheLuffTwoInertiaFrequencyAsByHand) {
   // A heavy motor side (J_m >> J_l) makes the frequency sqrt(K / J_l): the
   // panel adds m v_z^2 (the cable is held rigid along its length) plus the

@@ -84,6 +84,11 @@ struct ActuatorParameters {
   /// Inlet volume per unit of joint motion for motion in direction dir
   /// (+1: bore side of a cylinder; -1: rod side) at joint position q.
   [[nodiscard]] double displacement(double q, int dir) const;
+  /// Both directions at once (one lever-arm evaluation).
+  struct Displacements {
+    double up = 0, down = 0;  ///< displacement(q, +1), displacement(q, -1)
+  };
+  [[nodiscard]] Displacements displacements(double q) const;
 };
 
 /// The oil column of one axis over one step h: the effort follows the flow

@@ -38,6 +38,8 @@ struct TreeBody {
   double mass_kg = 0;
   Eigen::Vector3d p_BoBcm_B = Eigen::Vector3d::Zero();  ///< centre of mass
   Eigen::Matrix3d I_Bcm_B = Eigen::Matrix3d::Zero();    ///< inertia about it
+  /// Where the builder's own body frame sits in M (for reporting poses).
+  Eigen::Isometry3d X_MB = Eigen::Isometry3d::Identity();
 };
 
 class TreeDynamics {
@@ -68,6 +70,10 @@ class TreeDynamics {
   /// Kinematics and bias only (RNEA, O(n)): the mass matrix stays what the
   /// last update_mass_matrix() made of an earlier configuration.
   void update_bias(const Vector& q, const Vector& u);
+  /// The bodies' transforms alone, for pose_in_ground().
+  void update_kinematics(const Vector& q);
+  /// Body k's M frame in ground, at the last update's configuration.
+  [[nodiscard]] Eigen::Isometry3d pose_in_ground(std::size_t k) const;
   /// The mass matrix (CRBA) at the configuration of the last update_bias().
   void update_mass_matrix();
   [[nodiscard]] const Matrix& mass_matrix() const { return M_; }
