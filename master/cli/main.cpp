@@ -163,10 +163,14 @@ int run_config(const std::string& path, const std::vector<std::string>& sets,
       std::fprintf(stderr, "warning: %s\n", w.c_str());
     }
   }
-  std::printf("%lld steps to t = %g s in %.3f s wall (%.3f us/step), %zu rows in %s\n",
-              static_cast<long long>(report.steps), report.end_time_s, report.wall_time_s,
-              report.steps ? 1e6 * report.wall_time_s / static_cast<double>(report.steps) : 0.0,
-              report.rows, config.record.file.c_str());
+  const double stepping_s = report.wall_time_s - report.initialisation_time_s;
+  std::printf(
+      "%lld steps to t = %g s in %.3f s wall (initialisation %.1f ms, then %.3f us/step), "
+      "%zu rows in %s\n",
+      static_cast<long long>(report.steps), report.end_time_s, report.wall_time_s,
+      1e3 * report.initialisation_time_s,
+      report.steps ? 1e6 * stepping_s / static_cast<double>(report.steps) : 0.0, report.rows,
+      config.record.file.c_str());
   if (real_time) std::printf("deadline misses: %ld\n", report.deadline_misses);
   if (!report.ok) {
     std::fprintf(stderr, "error: %s\n", report.error.c_str());

@@ -65,6 +65,8 @@ class Runner {
     try {
       initialise();
       record(start_);
+      report_.initialisation_time_s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
       for (std::int64_t n = 0; n < steps_; ++n) {
         const SimDuration t = start_ + step_ * n;
         step(t, n);

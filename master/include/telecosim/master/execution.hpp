@@ -27,7 +27,8 @@ struct RunReport {
   std::int64_t steps = 0;
   double end_time_s = 0;
   std::size_t rows = 0;
-  double wall_time_s = 0;
+  double wall_time_s = 0;            ///< initialisation and stepping
+  double initialisation_time_s = 0;  ///< of which initialisation (to the first row)
   long deadline_misses = 0;
   std::vector<std::string> warnings;  ///< fmi2Warning/discard messages, loop notes
 };
