@@ -2,7 +2,7 @@
 /// The twin alone, moving on all axes with every non-linearity on: cost per
 /// communication step and real-time factor at 100 Hz (2 ms physics) and
 /// 1 kHz (1 ms physics), the cost of each non-linearity (switched off one at
-/// a time), and peak memory over a long run. Median of 5 runs.
+/// a time), and peak memory over a long run. Median of 11 runs.
 /// Target (DESIGN.md section 10): >= 100x real time at a 100 Hz step.
 
 #include <sys/resource.h>
@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <cstdlib>
 
 #include "telecosim/plant/twin.hpp"
 
@@ -43,11 +44,14 @@ double run(const RobotDescription& robot, TwinParameters p, double comm_s, doubl
   return std::chrono::duration<double, std::micro>(t1 - t0).count() / static_cast<double>(steps);
 }
 
+/// Median of 11 runs: each is short (10 s simulated, while every axis
+/// still moves inside its range), so the machine's noise needs many.
 double median(const std::function<double()>& f) {
   std::vector<double> v;
-  for (int i = 0; i < 5; ++i) v.push_back(f());
+  for (int i = 0; i < 11; ++i) v.push_back(f());
+  if (std::getenv("SPREAD")) { for (double x : v) std::printf(" %.1f", x); std::printf("\n"); }
   std::sort(v.begin(), v.end());
-  return v[2];
+  return v[5];
 }
 
 }  // namespace

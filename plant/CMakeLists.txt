@@ -33,6 +33,8 @@ telecosim_uses_simbody(telecosim_plant)
 # sees the plant's Eigen types.
 target_compile_definitions(telecosim_plant PUBLIC $<$<NOT:$<CONFIG:Debug>>:EIGEN_NO_DEBUG>)
 telecosim_warnings(telecosim_plant)
+# The twin's hot path: no errno from libm (lets sqrt inline), full optimisation.
+target_compile_options(telecosim_plant PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3 -fno-math-errno>)
 
 # The axis contract (DESIGN.md section 4) shared with telehandler_can.fmu.
 add_library(telecosim_axis_contract STATIC fmu/axis_contract.cpp)

@@ -9,9 +9,11 @@ double sliding_friction(const FrictionParameters& p, double v) {
   if (v == 0) return 0;
   const double sign = v > 0 ? 1.0 : -1.0;
   const double x = std::abs(v) / p.stribeck_speed;
-  // exp(-x^delta); delta = 2 (Gaussian, the default) without pow.
-  const double stribeck =
-      std::exp(-(p.stribeck_exponent == 2 ? x * x : std::pow(x, p.stribeck_exponent)));
+  // exp(-x^delta); delta = 2 (Gaussian, the default) without pow. Beyond
+  // x^delta = 50 the term is below half an ulp of the Coulomb effort (for
+  // tau_s < 1e5 tau_c) and adding it changes nothing: skip the exp.
+  const double power = p.stribeck_exponent == 2 ? x * x : std::pow(x, p.stribeck_exponent);
+  const double stribeck = power > 50 ? 0.0 : std::exp(-power);
   return -(p.coulomb_effort + (p.static_effort - p.coulomb_effort) * stribeck) * sign -
          p.viscous * v;
 }

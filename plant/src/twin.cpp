@@ -562,6 +562,11 @@ void Twin::advance(long steps) {
   // The coordinates mirror TwinState: write them once, then step on them.
   m.write(s);
   m.mass_matrix_age_ = -1;  // a new mass matrix at the start of every call
+  // The drive as the gateway's int8 vector carries it (constant over the call).
+  std::array<double, kTwinAxes> command{};
+  for (std::size_t a = 0; a < kTwinAxes; ++a) {
+    command[a] = drive_fraction(quantise_drive(m.command_[a]));
+  }
   double extension = 0;
   for (long step = 0; step < steps && !s.fault; ++step) {
     extension = m.position(2);
@@ -570,7 +575,6 @@ void Twin::advance(long steps) {
     std::array<double, kTwinAxes> transmitted{};
     std::array<double, kTwinAxes> old_velocity{};
     std::array<double, kTwinAxes> static_limit{};
-    std::array<double, kTwinAxes> command{};
     std::array<double, kTwinAxes> actuator_x{};
     std::array<ActuatorParameters::Displacements, kTwinAxes> k{};  ///< at actuator_x
     std::array<FlowDemand, kTwinAxes> demand{};
@@ -578,7 +582,6 @@ void Twin::advance(long steps) {
     // The supply: every open valve's flow and load pressure.
     for (std::size_t a = 0; a < kTwinAxes; ++a) {
       const AxisParameters& p = parameters_.axes[a];
-      command[a] = drive_fraction(quantise_drive(m.command_[a]));
       actuator_x[a] = p.compliance ? s.motor_position[a] : m.position(a);
       k[a] = p.actuator.displacements(actuator_x[a]);
       const int dir = direction(command[a]);
