@@ -242,23 +242,7 @@ void TreeDynamics::accelerations(const Vector& f, const std::vector<bool>& locke
   for (int r = 0; r < nf; ++r) rhs_free_[r] = f[free_[r]] - b_[free_[r]];
   udot.setZero(n_);
   if (nf > 0) {
-    // L L^T x = r by substitution: at this size plain loops over the
-    // factor's columns beat Eigen's blocked triangular solver.
-    const Matrix& L = llt_.matrixLLT();
-    double* x = rhs_free_.data();
-    const double* l = L.data();
-    const Eigen::Index ld = L.outerStride();
-    for (int c = 0; c < nf; ++c) {  // L y = r, column by column
-      const double* col = l + c * ld;
-      x[c] /= col[c];
-      for (int r = c + 1; r < nf; ++r) x[r] -= col[r] * x[c];
-    }
-    for (int c = nf; c-- > 0;) {  // L^T x = y, row c of L^T is column c of L
-      const double* col = l + c * ld;
-      double s = x[c];
-      for (int r = c + 1; r < nf; ++r) s -= col[r] * x[r];
-      x[c] = s / col[c];
-    }
+    llt_.solveInPlace(rhs_free_);
     for (int r = 0; r < nf; ++r) udot[free_[r]] = rhs_free_[r];
   }
   lock_force.setZero(n_);

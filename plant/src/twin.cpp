@@ -94,8 +94,12 @@ class Twin::Impl {
     udot_.setZero(n);
     lock_force_.setZero(n);
     locked_u_.assign(static_cast<std::size_t>(n), false);
+    axis_locked_u_ = stop_locked_u_ = simbody_locked_u_ = locked_u_;
     joint_u_.clear();
-    for (std::size_t j = 0; j < robot_.joints.size(); ++j) joint_u_.push_back(model_->mobility(j));
+    // A fixed joint has no mobility (-1; its weld's first index is another's).
+    for (std::size_t j = 0; j < robot_.joints.size(); ++j) {
+      joint_u_.push_back(robot_.joints[j].type == JointType::kFixed ? -1 : model_->mobility(j));
+    }
     swing_u_ = model_->swing_body() ? model_->swing_body()->getFirstUIndex(state_) : -1;
     for (std::size_t k = 0; k < tree_->bodies().size(); ++k) {
       const int first = tree_->bodies()[k].first_mobility;
@@ -180,8 +184,11 @@ class Twin::Impl {
   // mobilizer here), the forces on them and their accelerations: the step
   // works on these; Simbody's state is written from them where it is used.
   std::optional<TreeDynamics> tree_;
-  TreeDynamics::Vector q_, u_, f_, udot_, lock_force_;
-  std::vector<bool> locked_u_;
+  TreeDynamics::Vector q_, u_, f_, udot_, lock_force_, mid_q_;
+  /// Held mobilities: by an axis lock (stiction, brake), by an end stop, and
+  /// the union the dynamics sees (Simbody's locks mirror it on the
+  /// reference path).
+  std::vector<bool> axis_locked_u_, stop_locked_u_, locked_u_, simbody_locked_u_;
   std::vector<int> joint_u_;
   int swing_u_ = -1;
   std::size_t swing_tree_body_ = 0, hook_tree_body_ = 0;  ///< with a cable
@@ -207,6 +214,7 @@ class Twin::Impl {
   /// TwinState -> coordinates.
   void write(const TwinState& s) {
     for (std::size_t j = 0; j < s.q.size(); ++j) {
+      if (joint_u_[j] < 0) continue;
       q_[joint_u_[j]] = s.q[j];
       u_[joint_u_[j]] = s.u[j];
     }
@@ -220,6 +228,7 @@ class Twin::Impl {
   /// Coordinates -> TwinState; false if anything is not finite.
   bool read(TwinState& s) const {
     for (std::size_t j = 0; j < s.q.size(); ++j) {
+      if (joint_u_[j] < 0) continue;
       s.q[j] = q_[joint_u_[j]];
       s.u[j] = u_[joint_u_[j]];
     }
@@ -244,27 +253,135 @@ class Twin::Impl {
       if (want[a] == locked_[a]) continue;
       if (want[a]) set_velocity(a, 0.0);
       for (std::size_t j : axis_joints_[a]) {
-        locked_u_[static_cast<std::size_t>(joint_u_[j])] = want[a];
-        if (p_.integration != Integration::kReference) continue;
-        if (want[a]) {
-          model_->joint_body(j).lockAt(state_, 0.0, SimTK::Motion::Velocity);
-        } else {
-          model_->joint_body(j).unlock(state_);
-        }
+        axis_locked_u_[static_cast<std::size_t>(joint_u_[j])] = want[a];
       }
       locked_[a] = want[a];
     }
+    merge_locks();
+  }
+
+  void merge_locks() {
+    for (std::size_t i = 0; i < locked_u_.size(); ++i) {
+      locked_u_[i] = axis_locked_u_[i] || stop_locked_u_[i];
+    }
+    if (p_.integration != Integration::kReference) return;
+    for (std::size_t j = 0; j < joint_u_.size(); ++j) {
+      if (joint_u_[j] < 0) continue;
+      const auto i = static_cast<std::size_t>(joint_u_[j]);
+      if (robot_.joints[j].type == JointType::kFixed || locked_u_[i] == simbody_locked_u_[i])
+        continue;
+      if (locked_u_[i]) {
+        model_->joint_body(j).lockAt(state_, 0.0, SimTK::Motion::Velocity);
+      } else {
+        model_->joint_body(j).unlock(state_);
+      }
+      simbody_locked_u_[i] = locked_u_[i];
+    }
+  }
+
+  /// Mobilities that hit an end stop in this step.
+  std::vector<int> hits_;
+
+  /// An inelastic impact at the end stops in hits_: the impulse along those
+  /// mobilities that stops them, with the rest of the machine (what is not
+  /// locked) taking its share of the momentum, Δu = -M_ff^-1 E λ with
+  /// E^T (u + Δu) = 0. Zeroing the stopped velocities alone is not an impact
+  /// of the coupled bodies: it can add kinetic energy, and did (a telescope
+  /// hitting its stop set the hanging panel spinning).
+  void inelastic_impact() {
+    Eigen::MatrixXd M;
+    if (p_.integration == Integration::kFast) {
+      // At the impact's configuration (the held one is for the window);
+      // the next step makes a new one for the rest of the window.
+      tree_->update_kinematics(q_);
+      tree_->update_mass_matrix();
+      mass_matrix_age_ = -1;
+      M = tree_->mass_matrix();
+    } else {
+      sync_simbody();
+      model_->system().realize(state_, SimTK::Stage::Position);
+      SimTK::Matrix Ms;
+      model_->matter().calcM(state_, Ms);
+      M.resize(Ms.nrow(), Ms.ncol());
+      for (int r = 0; r < Ms.nrow(); ++r) {
+        for (int c = 0; c < Ms.ncol(); ++c) M(r, c) = Ms(r, c);
+      }
+    }
+    std::vector<int> free;
+    for (int i = 0; i < u_.size(); ++i) {
+      if (!locked_u_[static_cast<std::size_t>(i)]) free.push_back(i);
+    }
+    const auto nf = static_cast<Eigen::Index>(free.size());
+    const auto nh = static_cast<Eigen::Index>(hits_.size());
+    Eigen::MatrixXd M_ff(nf, nf), E = Eigen::MatrixXd::Zero(nf, nh);
+    Eigen::VectorXd u_h(nh);
+    for (Eigen::Index r = 0; r < nf; ++r) {
+      for (Eigen::Index c = 0; c < nf; ++c) M_ff(r, c) = M(free[r], free[c]);
+      for (Eigen::Index k = 0; k < nh; ++k) E(r, k) = free[r] == hits_[k] ? 1.0 : 0.0;
+    }
+    for (Eigen::Index k = 0; k < nh; ++k) u_h[k] = u_[hits_[k]];
+    const Eigen::LLT<Eigen::MatrixXd> llt(M_ff);
+    const Eigen::MatrixXd X = llt.solve(E);  // M_ff^-1 E
+    const Eigen::VectorXd lambda = (E.transpose() * X).ldlt().solve(u_h);
+    const Eigen::VectorXd du = -X * lambda;
+    for (Eigen::Index r = 0; r < nf; ++r) u_[free[r]] += du[r];
+    for (int i : hits_) u_[i] = 0;
+  }
+
+  /// End stops as one-sided constraints: a joint at a limit and not moving
+  /// away is held for the step, so that what pushes it into the stop does
+  /// not accelerate the rest of the machine (a clamp after the step would
+  /// keep those reactions and pump energy into the swinging panel). A stop
+  /// that would have to pull lets go, and the step is solved again.
+  void dynamics_with_stops() {
+    bool any = false;
+    for (std::size_t j = 0; j < joint_u_.size(); ++j) {
+      if (joint_u_[j] < 0) continue;
+      const JointDescription& joint = robot_.joints[j];
+      const auto i = static_cast<std::size_t>(joint_u_[j]);
+      bool at_stop = false;
+      if (joint.type == JointType::kRevolute || joint.type == JointType::kPrismatic) {
+        at_stop = (q_[joint_u_[j]] <= joint.lower && u_[joint_u_[j]] <= 0) ||
+                  (q_[joint_u_[j]] >= joint.upper && u_[joint_u_[j]] >= 0);
+      }
+      if (at_stop) u_[joint_u_[j]] = 0;
+      stop_locked_u_[i] = at_stop;
+      any = any || at_stop;
+    }
+    merge_locks();
+    dynamics();
+    if (!any) return;
+    bool released = false;
+    for (std::size_t j = 0; j < joint_u_.size(); ++j) {
+      if (joint_u_[j] < 0) continue;
+      const auto i = static_cast<std::size_t>(joint_u_[j]);
+      if (!stop_locked_u_[i] || axis_locked_u_[i]) continue;
+      const bool lower = q_[joint_u_[j]] <= robot_.joints[j].lower;
+      const double push = lock_force_[joint_u_[j]];
+      if ((lower && push < 0) || (!lower && push > 0)) {
+        stop_locked_u_[i] = false;
+        released = true;
+      }
+    }
+    if (!released) return;
+    merge_locks();
+    dynamics();
   }
 
   /// udot_ and lock_force_ for the coordinates, forces f_ and locks.
   void dynamics() {
     if (p_.integration == Integration::kFast) {
-      tree_->update_bias(q_, u_);
       const long refresh = std::max(1L, std::lround(p_.mass_matrix_refresh_s / p_.physics_step_s));
       if (mass_matrix_age_ < 0 || mass_matrix_age_ >= refresh) {
+        // At the configuration the window is expected to pass half-way (q
+        // moving on at u): the held matrix's error is then second order in
+        // the window instead of first.
+        mid_q_ = q_ + (0.5 * static_cast<double>(refresh - 1) * p_.physics_step_s) * u_;
+        tree_->update_kinematics(mid_q_);
         tree_->update_mass_matrix();
         mass_matrix_age_ = 0;
       }
+      tree_->update_bias(q_, u_);
       ++mass_matrix_age_;
       tree_->accelerations(f_, locked_u_, udot_, lock_force_);
       return;
@@ -277,7 +394,7 @@ class Twin::Impl {
     model_->upd_matter().findMotionForces(state_, lock_forces);
     for (int i = 0; i < f_.size(); ++i) {
       udot_[i] = state_.getUDot()[i];
-      lock_force_[i] = lock_forces[i];
+      lock_force_[i] = -lock_forces[i];  // Simbody's sign: what the motion takes
     }
   }
 
@@ -632,7 +749,7 @@ void Twin::advance(long steps) {
     }
     m.apply_locks(locks);
     m.set_forces(axis_force);
-    m.dynamics();
+    m.dynamics_with_stops();
     // Break-away: a stuck axis slides once the effort it needs to stay still
     // exceeds the static friction (the brake holds whatever it takes).
     for (std::size_t a = 0; a < kTwinAxes; ++a) {
@@ -682,7 +799,9 @@ void Twin::advance(long steps) {
       if (!m.locked_[a]) continue;
       for (std::size_t j : m.axis_joints_[a]) u[m.joint_u_[j]] = 0.0;
     }
+    m.hits_.clear();
     for (std::size_t j = 0; j < s.q.size(); ++j) {
+      if (m.joint_u_[j] < 0) continue;
       const auto& joint = m.robot_.joints[j];
       const int qi = m.joint_u_[j];
       const int ui = qi;
@@ -690,13 +809,14 @@ void Twin::advance(long steps) {
       if (joint.type == JointType::kRevolute || joint.type == JointType::kPrismatic) {
         if (q[qi] < joint.lower) {
           q[qi] = joint.lower;
-          u[ui] = std::max(0.0, u[ui]);  // inelastic end stop
+          if (u[ui] < 0) m.hits_.push_back(ui);
         } else if (q[qi] > joint.upper) {
           q[qi] = joint.upper;
-          u[ui] = std::min(0.0, u[ui]);
+          if (u[ui] > 0) m.hits_.push_back(ui);
         }
       }
     }
+    if (!m.hits_.empty()) m.inelastic_impact();
     if (m.swing_u_ >= 0) {
       q[m.swing_u_] += h * u[m.swing_u_];
       q[m.swing_u_ + 1] += h * u[m.swing_u_ + 1];

@@ -117,6 +117,26 @@ TEST(TreeDynamics, LockedMobilitiesStayStillAndTheirLocksCarryTheRest) {
       EXPECT_EQ(lock_force[i], 0.0);
     }
   }
+  // Simbody's motion forces for the same locks (its reference path) are the
+  // same with the opposite sign (the force its prescribed motion takes).
+  SimTK::State s = model->make_state();
+  for (int i = 0; i < n; ++i) {
+    s.updQ()[i] = q[i];
+    s.updU()[i] = u[i];
+  }
+  for (SimTK::MobilizedBodyIndex b(1); b < model->matter().getNumBodies(); ++b) {
+    const SimTK::MobilizedBody& body = model->matter().getMobilizedBody(b);
+    if (body.getNumU(s) == 1 && locked[static_cast<std::size_t>(body.getFirstUIndex(s))]) {
+      body.lockAt(s, u[body.getFirstUIndex(s)], SimTK::Motion::Velocity);
+    }
+  }
+  model->system().realize(s, SimTK::Stage::Acceleration);
+  SimTK::Vector motion;
+  model->upd_matter().findMotionForces(s, motion);
+  for (int i : {1, 5}) {
+    EXPECT_NEAR(-motion[i], lock_force[i], 1e-9 * std::abs(lock_force[i])) << i;
+    EXPECT_NEAR(s.getUDot()[i], 0.0, 1e-12);
+  }
   // With every mobility free the effective inertia along e_i is 1 / (M^-1)_ii.
   std::fill(locked.begin(), locked.end(), false);
   tree.accelerations(f, locked, udot, lock_force);

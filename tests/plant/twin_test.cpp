@@ -302,3 +302,50 @@ TEST(Twin, BadInputsAreNamedOrFault) {
 
 }  // namespace
 }  // namespace telecosim::plant
+
+namespace telecosim::plant {
+namespace {
+
+TEST(Twin, FastIntegrationFollowsTheReference) {
+  // The same commands (every axis moving, a panel picked up at 20 s and set
+  // down at 45 s) on both integrations, open loop for 60 s: no feedback
+  // pulls the two back together. The fast path's approximation is the mass
+  // matrix held for 10 ms. Until the telescope hits its end stop (40.4 s)
+  // the axes agree within four encoder counts; the inelastic impact of the
+  // head and the swinging panel, followed by stick-slip, amplifies the
+  // difference to about ten counts of the fork (with the matrix fresh every
+  // step it stays within two: the held matrix is the origin).
+  TwinParameters fast = parameters(), reference = parameters();
+  fast.integration = Integration::kFast;
+  reference.integration = Integration::kReference;
+  Twin a(urdf(), fast), b(urdf(), reference);
+  const std::array<double, kTwinAxes> pose{0, 0.5, 3, 0.3, 0, 0, 2};
+  a.set_configuration(pose, 0);
+  b.set_configuration(pose, 0);
+  std::array<double, kTwinAxes> before{}, worst{};
+  for (int k = 0; k < 6000; ++k) {  // 60 s at 100 Hz
+    const double t = 0.01 * k;
+    for (Twin* twin : {&a, &b}) {
+      for (std::size_t axis = 0; axis < kTwinAxes; ++axis) {
+        twin->set_command(axis, 0.5 * std::sin(0.4 * t + static_cast<double>(axis)));
+      }
+      twin->set_payload(t >= 20 && t < 45 ? 400.0 : 0.0);
+      twin->advance(5);
+    }
+    for (std::size_t axis = 0; axis < kTwinAxes; ++axis) {
+      const double d = std::abs(a.axis_position(axis) - b.axis_position(axis));
+      worst[axis] = std::max(worst[axis], d);
+      if (t < 40) before[axis] = std::max(before[axis], d);
+    }
+  }
+  EXPECT_FALSE(a.fault());
+  EXPECT_FALSE(b.fault());
+  for (std::size_t axis = 0; axis < kTwinAxes; ++axis) {
+    const double count = fast.axes[axis].encoder.resolution;
+    EXPECT_LE(before[axis], 4 * count) << fast.axes[axis].name;
+    EXPECT_LE(worst[axis], 12 * count) << fast.axes[axis].name;
+  }
+}
+
+}  // namespace
+}  // namespace telecosim::plant
