@@ -86,6 +86,8 @@ telecosim_add_test(twin_fmu_test
   SOURCES plant/twin_fmu_test.cpp
   LINK_LIBRARIES telecosim::fmu_import
   FMUS telehandler_twin)
+target_compile_definitions(twin_fmu_test PRIVATE
+  TELECOSIM_TELEHANDLER_PARAMETERS="${PROJECT_SOURCE_DIR}/plant/resources/telehandler.yaml")
 
 telecosim_add_test(experiments_test
   SOURCES experiments/experiments_test.cpp

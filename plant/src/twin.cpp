@@ -24,6 +24,23 @@ SimTK::MassProperties box(double m, const std::array<double, 3>& size, const Eig
 
 int direction(double command) { return command > 0 ? 1 : (command < 0 ? -1 : 0); }
 
+/// The semi-implicit Euler step is stable for x'' + c x' + w^2 x = 0 when
+/// w^2 h^2 + 2 c h < 4 (Jury's test on its update matrix). The twin asks for
+/// three quarters of that, so that modes it does not see exactly (couplings,
+/// a configuration nearby) stay stable too; a mode that fails names itself.
+void check_mode(const std::string& what, double stiffness, double damping, double inertia,
+                double h) {
+  if (!(inertia > 0)) return;
+  const double w2 = stiffness / inertia, c = damping / inertia;
+  if (w2 * h * h + 2 * c * h <= 3) return;
+  constexpr double kPi = 3.14159265358979323846;
+  // The largest h with w^2 h^2 + 2 c h = 3.
+  const double h_max = w2 > 0 ? (-c + std::sqrt(c * c + 3 * w2)) / w2 : 1.5 / c;
+  throw std::runtime_error(what + " (" + std::to_string(std::sqrt(w2) / (2 * kPi)) + " Hz, " +
+                           std::to_string(c) + " 1/s damping) needs physics_step_s below " +
+                           std::to_string(h_max) + " s; it is " + std::to_string(h) + " s");
+}
+
 }  // namespace
 
 class Twin::Impl {
@@ -444,6 +461,14 @@ Twin::Twin(RobotDescription robot, TwinParameters parameters) : parameters_(std:
   if (parameters_.axes.size() != kTwinAxes) {
     throw std::runtime_error("the twin needs parameters for its 7 axes");
   }
+  // The motor side of each axis: its inertia on the transmission and the
+  // oil column, damped by the motor and the valve.
+  for (const AxisParameters& a : parameters_.axes) {
+    if (!a.compliance) continue;
+    check_mode("axis '" + a.name + "': the motor side on its transmission and oil column",
+               a.stiffness + a.hydraulic_stiffness, a.motor_damping + a.hydraulic_damping,
+               a.motor_inertia, parameters_.physics_step_s);
+  }
   impl_ = std::make_unique<Impl>(std::move(robot), parameters_);
   state_.q.assign(impl_->robot_.joints.size(), 0.0);
   state_.u.assign(state_.q.size(), 0.0);
@@ -523,6 +548,31 @@ void Twin::set_configuration(const std::array<double, kTwinAxes>& positions, dou
   if (m.cable_joint_) {
     state_.swing_q = m.hanging_swing();
     m.write(state_);
+  }
+  // The link side at this configuration: each axis's transmission on the
+  // inertia the links present to it, and the telescope's section couplings.
+  for (std::size_t a = 0; a < kTwinAxes; ++a) {
+    const AxisParameters& p = parameters_.axes[a];
+    const double h = parameters_.physics_step_s;
+    if (p.compliance) {
+      check_mode("axis '" + p.name + "': the links on its transmission", p.stiffness,
+                 p.link_damping, link_inertia(a), h);
+    }
+    const auto& joints = m.axis_joints_[a];
+    for (std::size_t k = 1; k < joints.size(); ++k) {
+      // The section between two joints of the axis: its own inertia,
+      // 1 / (M^-1)_kk (the rest free), on two couplings' worth of spring.
+      TreeDynamics::Vector e = TreeDynamics::Vector::Zero(m.u_.size());
+      e[m.joint_u_[joints[k]]] = 1;
+      m.set_forces({});
+      m.apply_locks({});
+      m.mass_matrix_age_ = -1;
+      m.dynamics();
+      check_mode(
+          "axis '" + p.name + "': the coupling of joint '" + m.robot_.joints[joints[k]].name + "'",
+          2 * parameters_.section_coupling_stiffness, 2 * parameters_.section_coupling_damping,
+          m.tree_->effective_inertia(e), h);
+    }
   }
   const std::array<double, kTwinAxes> hold = holding_efforts();
   for (std::size_t a = 0; a < kTwinAxes; ++a) {

@@ -2,7 +2,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "telecosim/fmu_import/error.hpp"
 #include "telecosim/fmu_import/instance.hpp"
@@ -117,6 +122,30 @@ TEST(TwinFmu, BadFilesAndOutOfRangeCommandsAreNamed) {
   ok.set_real("cmd.luff", 1.7);  // clamped with a warning
   EXPECT_THAT(ok.last_problem(), HasSubstr("variable 'cmd.luff': value 1.7 is outside [-1, 1]"));
   EXPECT_THROW(ok.set_real("cmd.luff", std::nan("")), FmiCallError);
+}
+
+TEST(TwinFmu, APhysicsStepTooLongForTheStiffestModeIsRejectedAtInitialisation) {
+  // The shipped parameters with a 10 ms physics step.
+  std::ifstream in(TELECOSIM_TELEHANDLER_PARAMETERS);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const std::string line = "physics_step_s: 0.002";
+  ASSERT_NE(yaml.find(line), std::string::npos);
+  yaml.replace(yaml.find(line), line.size(), "physics_step_s: 0.01");
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("telecosim-coarse-" + std::to_string(::getpid()) + ".yaml");
+  std::ofstream(path) << yaml;
+  Instance twin(twin_fmu(), "twin");
+  twin.set_string(twin.value_reference("parameter_file", fmi2::VariableType::kString),
+                  path.string());
+  twin.setup_experiment(0.0);
+  twin.enter_initialization_mode();
+  EXPECT_THROW(twin.exit_initialization_mode(), FmiCallError);
+  // The mode, its frequency and the step it needs.
+  EXPECT_THAT(twin.last_problem(), HasSubstr("the motor side on its transmission and oil column"));
+  EXPECT_THAT(twin.last_problem(), HasSubstr("needs physics_step_s below"));
+  std::filesystem::remove(path);
 }
 
 }  // namespace
