@@ -12,7 +12,6 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
-#include <cstdlib>
 
 #include "telecosim/plant/twin.hpp"
 
@@ -49,9 +48,46 @@ double run(const RobotDescription& robot, TwinParameters p, double comm_s, doubl
 double median(const std::function<double()>& f) {
   std::vector<double> v;
   for (int i = 0; i < 11; ++i) v.push_back(f());
-  if (std::getenv("SPREAD")) { for (double x : v) std::printf(" %.1f", x); std::printf("\n"); }
   std::sort(v.begin(), v.end());
   return v[5];
+}
+
+/// Resident memory now [KiB] (/proc/self/statm: pages).
+long resident_kib() {
+  long pages = 0, resident = 0;
+  if (std::FILE* f = std::fopen("/proc/self/statm", "r")) {
+    if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = 0;
+    std::fclose(f);
+  }
+  return resident * 4;
+}
+
+/// n twins in one process, stepped in turn (parallel trials on one core):
+/// memory each and microseconds per twin and communication step.
+void many(const RobotDescription& robot, const TwinParameters& p, int n) {
+  const long before = resident_kib();
+  std::vector<std::unique_ptr<Twin>> twins;
+  for (int i = 0; i < n; ++i) {
+    twins.push_back(std::make_unique<Twin>(robot, p));
+    twins.back()->set_configuration({0, 0.5, 3, -0.5, 0, 0, 2}, 300);
+  }
+  const long after = resident_kib();
+  const long steps = 1000;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (long k = 0; k < steps; ++k) {
+    for (auto& twin : twins) {
+      for (std::size_t a = 0; a < kTwinAxes; ++a) {
+        twin->set_command(
+            a, 0.6 * std::sin(0.7 * static_cast<double>(k) * 0.01 + static_cast<double>(a)));
+      }
+      twin->advance(5);
+    }
+  }
+  const auto t1 = std::chrono::steady_clock::now();
+  const double us = std::chrono::duration<double, std::micro>(t1 - t0).count() /
+                    static_cast<double>(steps * n);
+  std::printf("%2d twins in one process: %.0f KiB each, %.1f us per twin and 100 Hz step\n", n,
+              static_cast<double>(after - before) / n, us);
 }
 
 }  // namespace
@@ -78,6 +114,7 @@ int main() {
     const double without = median([&] { return run(robot, p, 0.01, 10.0); });
     std::printf("  %-20s %+6.1f us/step\n", name, us100 - without);
   }
+  for (int n : {1, 64}) many(robot, base, n);
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   const long before = usage.ru_maxrss;
