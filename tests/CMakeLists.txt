@@ -93,7 +93,8 @@ telecosim_add_test(experiments_test
   SOURCES experiments/experiments_test.cpp
   LINK_LIBRARIES telecosim::master
   FMUS telehandler_twin joint_controller reference)
-target_compile_definitions(experiments_test PRIVATE TELECOSIM_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+target_compile_definitions(experiments_test PRIVATE TELECOSIM_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+  TELECOSIM_TELEHANDLER_PARAMETERS="${PROJECT_SOURCE_DIR}/plant/resources/telehandler.yaml")
 
 telecosim_add_test(hardware_test
   SOURCES hardware/protocol_test.cpp hardware/can_channel_test.cpp

@@ -3,8 +3,12 @@
 // run). TELECOSIM_SHORT_TESTS=1 (the asan preset) shortens the long ones.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
 
 #include "telecosim/master/csv_table.hpp"
 #include "telecosim/master/execution.hpp"
@@ -19,12 +23,15 @@ bool short_tests() {
   return v != nullptr && std::string(v) == "1";
 }
 
-CsvTable run_example(const std::string& name, const std::string& algorithm, double stop_s) {
+CsvTable run_example(const std::string& name, const std::string& algorithm, double stop_s,
+                     const std::vector<std::string>& overrides = {}) {
   Config config = load_config(fs::path(TELECOSIM_EXAMPLES_DIR) / name);
   apply_override(config, "ctrl.algorithm=" + algorithm);
+  for (const std::string& o : overrides) apply_override(config, o);
   config.stop_time = from_seconds(stop_s);
-  config.record.file = fs::temp_directory_path() / ("telecosim-exp-" + std::to_string(::getpid()) +
-                                                    "-" + algorithm + "-" + name + ".csv");
+  config.record.file =
+      fs::temp_directory_path() / ("telecosim-exp-" + std::to_string(::getpid()) + "-" + algorithm +
+                                   "-" + std::to_string(overrides.size()) + name + ".csv");
   config.record.variables = {"ref.ref.*", "plant.q.*"};
   config.record.decimation = 1;
   config.metrics.clear();
@@ -107,6 +114,89 @@ TEST_P(Experiments, PickAndPlaceReachesEveryWaypoint) {
       EXPECT_LT(best, tolerance) << axis << " in [" << h.from << ", " << h.to << "]";
     }
   }
+}
+
+/// The shipped twin parameters with `integration: reference` (Simbody's own
+/// realisation every physics step), in a temporary file.
+fs::path reference_parameters() {
+  std::ifstream in(TELECOSIM_TELEHANDLER_PARAMETERS);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const std::string line = "integration: fast";
+  EXPECT_NE(yaml.find(line), std::string::npos);
+  yaml.replace(yaml.find(line), line.size(), "integration: reference");
+  const fs::path path =
+      fs::temp_directory_path() / ("telecosim-reference-" + std::to_string(::getpid()) + ".yaml");
+  std::ofstream(path) << yaml;
+  return path;
+}
+
+bool has(const CsvTable& t, const std::string& name) {
+  return std::find(t.names.begin(), t.names.end(), name) != t.names.end();
+}
+
+/// IAE summed over the recorded axes.
+double iae(const CsvTable& t) {
+  double sum = 0;
+  const auto& time = t.column("time");
+  for (const char* axis : {"slew", "luff", "extension", "fork", "basket", "crane", "winch"}) {
+    if (!has(t, std::string("plant.q.") + axis)) continue;
+    const auto& r = t.column(std::string("ref.ref.") + axis);
+    const auto& q = t.column(std::string("plant.q.") + axis);
+    for (std::size_t k = 1; k < time.size(); ++k) {
+      sum += std::abs(r[k] - q[k]) * (time[k] - time[k - 1]);
+    }
+  }
+  return sum;
+}
+
+TEST_P(Experiments, TheFastTwinAgreesWithTheReferenceIntegration) {
+  // Encoder counts of telehandler.yaml.
+  const std::map<std::string, double> counts{
+      {"slew", 9.587e-5},   {"luff", 1e-4},  {"extension", 1e-3}, {"fork", 1e-4},
+      {"basket", 1.534e-3}, {"crane", 1e-4}, {"winch", 1e-3}};
+  const fs::path reference = reference_parameters();
+  const std::string use_reference = "plant.parameter_file=" + reference.string();
+  // Table 2's scenarios, whole, on the axes each one moves and scores. The
+  // loops see the same int8 drive and encoder counts; the held mass matrix
+  // moves a reading by a count now and then and the loop carries it on:
+  // measured at most 10 counts (the fork, FOPID-P step response), and the
+  // IAE within 0.3 %. (Axes a scenario only holds drift further, up to 47
+  // counts of the slew in the disturbance run: the phase of a backlash
+  // limit cycle follows any difference, docs/performance.md.)
+  struct Scenario {
+    std::string file;
+    double stop;
+    std::vector<std::string> axes;
+  };
+  for (const Scenario& sc :
+       std::vector<Scenario>{{"step_response.yaml", 12.0, {"slew", "luff", "extension", "fork"}},
+                             {"disturbance.yaml", 30.0, {"luff"}},
+                             {"variable_setpoint.yaml", 25.0, {"luff", "extension"}}}) {
+    const CsvTable fast = run_example(sc.file, GetParam(), sc.stop);
+    const CsvTable ref = run_example(sc.file, GetParam(), sc.stop, {use_reference});
+    ASSERT_EQ(fast.rows(), ref.rows());
+    for (const std::string& axis : sc.axes) {
+      const auto& x = fast.column("plant.q." + axis);
+      const auto& y = ref.column("plant.q." + axis);
+      double worst = 0;
+      for (std::size_t k = 0; k < x.size(); ++k) worst = std::max(worst, std::abs(x[k] - y[k]));
+      EXPECT_LE(worst, 12 * counts.at(axis)) << sc.file << " " << axis;
+    }
+    EXPECT_NEAR(iae(fast), iae(ref), 0.01 * iae(ref)) << sc.file;
+  }
+  // The 600 s pick-and-place: a difference at the rounding level (the fast
+  // path with a fresh mass matrix every step, whose equations are Simbody's
+  // to 1e-10, diverges as much) grows through the int8 drive and stick-slip
+  // into millimetres after a minute, so compare what the run is for: its
+  // IAE (measured within 2 %).
+  if (!short_tests()) {
+    const CsvTable fast = run_example("pick_and_place.yaml", GetParam(), 600.0);
+    const CsvTable ref = run_example("pick_and_place.yaml", GetParam(), 600.0, {use_reference});
+    EXPECT_NEAR(iae(fast), iae(ref), 0.03 * iae(ref));
+  }
+  fs::remove(reference);
 }
 
 INSTANTIATE_TEST_SUITE_P(BothControllers, Experiments, ::testing::Values("pid", "fopid_p"));
