@@ -112,36 +112,44 @@ TreeDynamics::TreeDynamics(std::vector<TreeBody> bodies, const Eigen::Vector3d& 
   b_.setZero(n_);
   free_.reserve(static_cast<std::size_t>(n_));
   factored_locks_.reserve(static_cast<std::size_t>(n_));
+  // A default LLT leaves its status unset, and copying or moving the
+  // dynamics would read it (UBSan): give it one.
+  llt_.compute(Matrix::Identity(n_, n_));
 }
 
 void TreeDynamics::update_kinematics(const Vector& q) {
   for (std::size_t k = 0; k < bodies_.size(); ++k) {
     const TreeBody& body = bodies_[k];
     const int i = body.first_mobility;
-    Matrix3d R_FM = Matrix3d::Identity();
-    Vector3d p_FM = Vector3d::Zero();
+    Transform& X = X_[k];
+    // E = R_FM^T R_PF^T: the rows of R_FM^T combine those of R_PF^T.
+    const Matrix3d& R_PF = body.X_PF.linear();
     switch (body.kind) {
       case MobilizerKind::kPin: {
         const double c = std::cos(q[i]), s = std::sin(q[i]);
-        R_FM << c, -s, 0, s, c, 0, 0, 0, 1;
+        X.E.row(0) = c * R_PF.col(0).transpose() + s * R_PF.col(1).transpose();
+        X.E.row(1) = -s * R_PF.col(0).transpose() + c * R_PF.col(1).transpose();
+        X.E.row(2) = R_PF.col(2).transpose();
+        X.p = body.X_PF.translation();
         break;
       }
       case MobilizerKind::kSlider:
-        p_FM.x() = q[i];
+        X.E = R_PF.transpose();
+        X.p = body.X_PF.translation() + q[i] * R_PF.col(0);
         break;
       case MobilizerKind::kUniversal: {
         // R_FM = Rx(q0) Ry(q1); in M the first rate turns about (c1, 0, s1).
         const double c0 = std::cos(q[i]), s0 = std::sin(q[i]);
         const double c1 = std::cos(q[i + 1]), s1 = std::sin(q[i + 1]);
+        Matrix3d R_FM;
         R_FM << c1, 0, s1, s0 * s1, c0, -s0 * c1, -c0 * s1, s0, c0 * c1;
         S_[k](0, 0) = c1;
         S_[k](2, 0) = s1;
+        X.E.noalias() = R_FM.transpose() * R_PF.transpose();
+        X.p = body.X_PF.translation();
         break;
       }
     }
-    Transform& X = X_[k];
-    X.E.noalias() = R_FM.transpose() * body.X_PF.linear().transpose();
-    X.p = body.X_PF.translation() + body.X_PF.linear() * p_FM;
   }
 }
 
@@ -182,7 +190,11 @@ void TreeDynamics::update_bias(const Vector& q, const Vector& u) {
       v_[k] = to_body(X, v_[p]) + vJ;
       a_[k] = to_body(X, a_[p]) + cJ + cross_motion(v_[k], vJ);
     }
-    f_[k] = times(inertia_[k], a_[k]) + cross_force(v_[k], times(inertia_[k], v_[k]));
+    if (inertia_[k].m > 0) {
+      f_[k] = times(inertia_[k], a_[k]) + cross_force(v_[k], times(inertia_[k], v_[k]));
+    } else {
+      f_[k].setZero();  // massless (the cable's swing frame)
+    }
   }
   // Inward: bias forces.
   for (std::size_t k = count; k-- > 0;) {
