@@ -562,12 +562,13 @@ void Twin::set_configuration(const std::array<double, kTwinAxes>& positions, dou
     for (std::size_t k = 1; k < joints.size(); ++k) {
       // The section between two joints of the axis: its own inertia,
       // 1 / (M^-1)_kk (the rest free), on two couplings' worth of spring.
+      // (From the tree on either integration: its M is Simbody's.)
       TreeDynamics::Vector e = TreeDynamics::Vector::Zero(m.u_.size());
       e[m.joint_u_[joints[k]]] = 1;
-      m.set_forces({});
-      m.apply_locks({});
+      TreeDynamics::Vector udot, lock_force;
+      m.tree_->update(m.q_, m.u_);
+      m.tree_->accelerations(m.f_, std::vector<bool>(m.locked_u_.size(), false), udot, lock_force);
       m.mass_matrix_age_ = -1;
-      m.dynamics();
       check_mode(
           "axis '" + p.name + "': the coupling of joint '" + m.robot_.joints[joints[k]].name + "'",
           2 * parameters_.section_coupling_stiffness, 2 * parameters_.section_coupling_damping,

@@ -48,7 +48,7 @@ class TreeDynamics {
   using Matrix6 = Eigen::Matrix<double, 6, 6>;
   /// Joint-space matrices have a fixed capacity, so that no step allocates
   /// whatever set of mobilities is locked.
-  static constexpr int kMaxMobilities = 24;
+  static constexpr int kMaxMobilities = 16;
   using Matrix =
       Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxMobilities, kMaxMobilities>;
   using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxMobilities, 1>;
