@@ -84,8 +84,8 @@ void many(const RobotDescription& robot, const TwinParameters& p, int n) {
     }
   }
   const auto t1 = std::chrono::steady_clock::now();
-  const double us = std::chrono::duration<double, std::micro>(t1 - t0).count() /
-                    static_cast<double>(steps * n);
+  const double us =
+      std::chrono::duration<double, std::micro>(t1 - t0).count() / static_cast<double>(steps * n);
   std::printf("%2d twins in one process: %.0f KiB each, %.1f us per twin and 100 Hz step\n", n,
               static_cast<double>(after - before) / n, us);
 }

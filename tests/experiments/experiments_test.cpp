@@ -8,8 +8,8 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
-#include <sstream>
 
+#include "../text_file_util.hpp"
 #include "telecosim/master/csv_table.hpp"
 #include "telecosim/master/execution.hpp"
 
@@ -119,16 +119,10 @@ TEST_P(Experiments, PickAndPlaceReachesEveryWaypoint) {
 /// The shipped twin parameters with `integration: reference` (Simbody's own
 /// realisation every physics step), in a temporary file.
 fs::path reference_parameters() {
-  std::ifstream in(TELECOSIM_TELEHANDLER_PARAMETERS);
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string yaml = text.str();
-  const std::string line = "integration: fast";
-  EXPECT_NE(yaml.find(line), std::string::npos);
-  yaml.replace(yaml.find(line), line.size(), "integration: reference");
   const fs::path path =
       fs::temp_directory_path() / ("telecosim-reference-" + std::to_string(::getpid()) + ".yaml");
-  std::ofstream(path) << yaml;
+  std::ofstream(path) << test::with_line_replaced(TELECOSIM_TELEHANDLER_PARAMETERS,
+                                                  "integration: fast", "integration: reference");
   return path;
 }
 

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
+#include "../text_file_util.hpp"
 #include "telecosim/fmu_import/error.hpp"
 #include "telecosim/fmu_import/instance.hpp"
 
@@ -126,16 +126,10 @@ TEST(TwinFmu, BadFilesAndOutOfRangeCommandsAreNamed) {
 
 TEST(TwinFmu, APhysicsStepTooLongForTheStiffestModeIsRejectedAtInitialisation) {
   // The shipped parameters with a 10 ms physics step.
-  std::ifstream in(TELECOSIM_TELEHANDLER_PARAMETERS);
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string yaml = text.str();
-  const std::string line = "physics_step_s: 0.002";
-  ASSERT_NE(yaml.find(line), std::string::npos);
-  yaml.replace(yaml.find(line), line.size(), "physics_step_s: 0.01");
   const auto path = std::filesystem::temp_directory_path() /
                     ("telecosim-coarse-" + std::to_string(::getpid()) + ".yaml");
-  std::ofstream(path) << yaml;
+  std::ofstream(path) << test::with_line_replaced(TELECOSIM_TELEHANDLER_PARAMETERS,
+                                                  "physics_step_s: 0.002", "physics_step_s: 0.01");
   Instance twin(twin_fmu(), "twin");
   twin.set_string(twin.value_reference("parameter_file", fmi2::VariableType::kString),
                   path.string());
