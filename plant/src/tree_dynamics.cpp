@@ -1,6 +1,7 @@
 #include "telecosim/plant/tree_dynamics.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -266,6 +267,8 @@ void TreeDynamics::accelerations(const Vector& f, const std::vector<bool>& locke
 double TreeDynamics::effective_inertia(const Vector& e) const {
   Vector e_free(static_cast<int>(free_.size()));
   for (std::size_t r = 0; r < free_.size(); ++r) e_free[static_cast<int>(r)] = e[free_[r]];
+  // Nothing free along e: it moves nothing, an infinite inertia.
+  if (free_.empty() || e_free.isZero()) return std::numeric_limits<double>::infinity();
   return 1.0 / e_free.dot(llt_.solve(e_free));
 }
 

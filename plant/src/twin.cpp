@@ -26,16 +26,16 @@ int direction(double command) { return command > 0 ? 1 : (command < 0 ? -1 : 0);
 
 /// The semi-implicit Euler step is stable for x'' + c x' + w^2 x = 0 when
 /// w^2 h^2 + 2 c h < 4 (Jury's test on its update matrix). The twin asks for
-/// three quarters of that, so that modes it does not see exactly (couplings,
+/// 3.5, so that the modes it bounds rather than computes exactly (couplings,
 /// a configuration nearby) stay stable too; a mode that fails names itself.
 void check_mode(const std::string& what, double stiffness, double damping, double inertia,
                 double h) {
   if (!(inertia > 0)) return;
   const double w2 = stiffness / inertia, c = damping / inertia;
-  if (w2 * h * h + 2 * c * h <= 3) return;
+  if (w2 * h * h + 2 * c * h <= 3.5) return;
   constexpr double kPi = 3.14159265358979323846;
-  // The largest h with w^2 h^2 + 2 c h = 3.
-  const double h_max = w2 > 0 ? (-c + std::sqrt(c * c + 3 * w2)) / w2 : 1.5 / c;
+  // The largest h with w^2 h^2 + 2 c h = 3.5.
+  const double h_max = w2 > 0 ? (-c + std::sqrt(c * c + 3.5 * w2)) / w2 : 1.75 / c;
   throw std::runtime_error(what + " (" + std::to_string(std::sqrt(w2) / (2 * kPi)) + " Hz, " +
                            std::to_string(c) + " 1/s damping) needs physics_step_s below " +
                            std::to_string(h_max) + " s; it is " + std::to_string(h) + " s");
@@ -555,24 +555,36 @@ void Twin::set_configuration(const std::array<double, kTwinAxes>& positions, dou
     const AxisParameters& p = parameters_.axes[a];
     const double h = parameters_.physics_step_s;
     if (p.compliance) {
-      check_mode("axis '" + p.name + "': the links on its transmission", p.stiffness,
-                 p.link_damping, link_inertia(a), h);
+      // The two-inertia mode couples both sides: bound its rates by their
+      // sum, w^2 <= (K + beta) / J_m + K / J_l (likewise the damping).
+      const double jl = link_inertia(a);
+      const double w2 = (p.stiffness + p.hydraulic_stiffness) / p.motor_inertia + p.stiffness / jl;
+      const double c =
+          (p.motor_damping + p.hydraulic_damping) / p.motor_inertia + p.link_damping / jl;
+      check_mode("axis '" + p.name + "': the motor and the links on its transmission", w2, c, 1.0,
+                 h);
     }
     const auto& joints = m.axis_joints_[a];
-    for (std::size_t k = 1; k < joints.size(); ++k) {
-      // The section between two joints of the axis: its own inertia,
-      // 1 / (M^-1)_kk (the rest free), on two couplings' worth of spring.
-      // (From the tree on either integration: its M is Simbody's.)
-      TreeDynamics::Vector e = TreeDynamics::Vector::Zero(m.u_.size());
-      e[m.joint_u_[joints[k]]] = 1;
+    if (joints.size() > 1) {
+      // The sections against the first joint: each coupling's mode along
+      // d = e_k - e_first is k d^T M^-1 d; the first joint carries all n - 1
+      // of them, which raises the highest mode by up to n / 2 (equal
+      // sections: 3k/m against 2k/m for n = 3). From the tree on either
+      // integration (its M is Simbody's).
       TreeDynamics::Vector udot, lock_force;
       m.tree_->update(m.q_, m.u_);
       m.tree_->accelerations(m.f_, std::vector<bool>(m.locked_u_.size(), false), udot, lock_force);
       m.mass_matrix_age_ = -1;
-      check_mode(
-          "axis '" + p.name + "': the coupling of joint '" + m.robot_.joints[joints[k]].name + "'",
-          2 * parameters_.section_coupling_stiffness, 2 * parameters_.section_coupling_damping,
-          m.tree_->effective_inertia(e), h);
+      for (std::size_t k = 1; k < joints.size(); ++k) {
+        TreeDynamics::Vector d = TreeDynamics::Vector::Zero(m.u_.size());
+        d[m.joint_u_[joints[k]]] = 1;
+        d[m.joint_u_[joints[0]]] = -1;
+        const double n = 0.5 * static_cast<double>(joints.size());
+        check_mode("axis '" + p.name + "': the coupling of joint '" +
+                       m.robot_.joints[joints[k]].name + "'",
+                   n * parameters_.section_coupling_stiffness,
+                   n * parameters_.section_coupling_damping, m.tree_->effective_inertia(d), h);
+      }
     }
   }
   const std::array<double, kTwinAxes> hold = holding_efforts();
@@ -603,6 +615,7 @@ void Twin::set_state(const TwinState& s) {
                                 std::to_string(state_.q.size()) + ")");
   }
   state_ = s;
+  impl_->write(state_);  // what the getters read before the next step
   // The Simbody locks are history (a lock holds the velocity it was set
   // at); the next step re-derives them from `stuck`, as a fresh twin does.
   impl_->apply_locks({});
@@ -621,8 +634,9 @@ double Twin::link_inertia(std::size_t axis) const {
   double inertia = 0;
   if (parameters_.integration == Integration::kFast) {
     m.set_forces({});
-    m.mass_matrix_age_ = -1;  // at this configuration
-    m.dynamics();
+    m.tree_->update(m.q_, m.u_);  // at this configuration
+    m.tree_->accelerations(m.f_, m.locked_u_, m.udot_, m.lock_force_);
+    m.mass_matrix_age_ = -1;
     TreeDynamics::Vector e = TreeDynamics::Vector::Zero(m.u_.size());
     for (std::size_t j : m.axis_joints_[axis]) e[m.joint_u_[j]] = 1;
     inertia = m.tree_->effective_inertia(e);
@@ -684,7 +698,10 @@ PayloadReport Twin::payload() const {
     const TreeBody& swing = m.tree_->bodies()[m.swing_tree_body_];
     const Eigen::Isometry3d X_GC = m.tree_->pose_in_ground(m.swing_tree_body_);
     R_GC = X_GC.linear();
-    R_GF = (m.tree_->pose_in_ground(static_cast<std::size_t>(swing.parent)) * swing.X_PF).linear();
+    R_GF = swing.parent < 0
+               ? swing.X_PF.linear()
+               : (m.tree_->pose_in_ground(static_cast<std::size_t>(swing.parent)) * swing.X_PF)
+                     .linear();
     X_GHook =
         m.tree_->pose_in_ground(m.hook_tree_body_) * m.tree_->bodies()[m.hook_tree_body_].X_MB;
   } else {
@@ -809,7 +826,14 @@ void Twin::advance(long steps) {
       if (!s.stuck[a] || braked) continue;
       double needed = 0;
       for (std::size_t j : m.axis_joints_[a]) {
-        needed = std::max(needed, std::abs(m.lock_force_[m.joint_u_[j]]));
+        const int i = m.joint_u_[j];
+        double f = std::abs(m.lock_force_[i]);
+        if (m.stop_locked_u_[static_cast<std::size_t>(i)]) {
+          // The stop takes what pushes into it; stiction only the rest.
+          const bool lower = m.q_[i] <= m.robot_.joints[j].lower;
+          f = lower ? std::max(0.0, -m.lock_force_[i]) : std::max(0.0, m.lock_force_[i]);
+        }
+        needed = std::max(needed, f);
       }
       if (needed > static_limit[a]) s.stuck[a] = false;
     }
@@ -879,8 +903,14 @@ void Twin::advance(long steps) {
       if (p.compliance && p.backlash) {
         const bool in_gap = std::abs(s.motor_position[a] - m.position(a)) < p.backlash_half_gap;
         if (s.in_gap[a] && !in_gap) {
-          const ImpactVelocities after = restitution_impact(v, s.motor_velocity[a], link_inertia(a),
-                                                            p.motor_inertia, p.restitution);
+          // A link held by its end stop is a wall (J_l infinite): the motor
+          // side bounces off it with the restitution.
+          const double jl = link_inertia(a);
+          const ImpactVelocities after =
+              std::isfinite(jl)
+                  ? restitution_impact(v, s.motor_velocity[a], jl, p.motor_inertia, p.restitution)
+                  : ImpactVelocities{v,
+                                     (1 + p.restitution) * v - p.restitution * s.motor_velocity[a]};
           m.set_velocity(a, after.link);
           s.motor_velocity[a] = after.motor;
           if (after.link != 0) s.stuck[a] = false;

@@ -90,7 +90,7 @@ class TreeDynamics {
 
   /// Inertia seen along the mobility direction e (1 / e^T M_ff^-1 e over the
   /// free mobilities), after accelerations() with the same lock set; e must
-  /// be zero on the locked ones.
+  /// be zero on the locked ones. Infinite if nothing free lies along e.
   [[nodiscard]] double effective_inertia(const Vector& e) const;
 
   /// A rigid body's inertia about a frame's origin, in its axes: mass m,
