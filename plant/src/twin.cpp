@@ -12,12 +12,17 @@ namespace {
 
 constexpr double kGravity = 9.80665;
 
+/// Central inertia of a uniform box of mass m, in its own axes.
+Eigen::Vector3d box_inertia(double m, const std::array<double, 3>& size) {
+  const double x = size[0], y = size[1], z = size[2];
+  return {m / 12 * (y * y + z * z), m / 12 * (x * x + z * z), m / 12 * (x * x + y * y)};
+}
+
 /// Mass properties of a uniform box of mass m with its centre at p (frame
 /// H), about the origin of H, in H's axes.
 SimTK::MassProperties box(double m, const std::array<double, 3>& size, const Eigen::Vector3d& p) {
-  const double x = size[0], y = size[1], z = size[2];
-  const SimTK::Inertia central(m / 12 * (y * y + z * z), m / 12 * (x * x + z * z),
-                               m / 12 * (x * x + y * y));
+  const Eigen::Vector3d I = box_inertia(m, size);
+  const SimTK::Inertia central(I.x(), I.y(), I.z());
   const SimTK::Vec3 com(p.x(), p.y(), p.z());
   return SimTK::MassProperties(m, com, central.shiftFromMassCenter(com, m));
 }
@@ -141,11 +146,7 @@ class Twin::Impl {
     const JointDescription& cable = robot_.joints[*cable_joint_];
     const LinkDescription& hook = robot_.links[cable.child_link];
     const Eigen::Vector3d p_panel = p_.payload.hook_to_panel_centre_m * cable.axis_J;
-    const auto& size = p_.payload.panel_size_m;
-    Eigen::Matrix3d I_panel = Eigen::Matrix3d::Zero();
-    I_panel.diagonal() << payload_kg / 12 * (size[1] * size[1] + size[2] * size[2]),
-        payload_kg / 12 * (size[0] * size[0] + size[2] * size[2]),
-        payload_kg / 12 * (size[0] * size[0] + size[1] * size[1]);
+    const Eigen::Matrix3d I_panel = box_inertia(payload_kg, p_.payload.panel_size_m).asDiagonal();
     Hanging h;
     h.mass_kg = hook.mass_kg + payload_kg;
     h.p_HoHcm_H = (hook.mass_kg * hook.p_LoLcm_L + payload_kg * p_panel) / h.mass_kg;
