@@ -9,6 +9,7 @@ add_library(telecosim_controller STATIC
   src/fractional_operator.cpp
   src/loop_settings.cpp
   src/pid.cpp
+  src/full_command.cpp
   src/fopid_p.cpp
   src/trajectory.cpp
   src/reference_signal.cpp

@@ -47,6 +47,7 @@ telecosim_add_test(controller_test
     controller/joint_follower_test.cpp
     controller/trajectory_test.cpp
     controller/controller_config_test.cpp
+    controller/full_command_test.cpp
   LINK_LIBRARIES telecosim::controller)
 
 telecosim_add_test(controller_fmu_test
@@ -61,9 +62,15 @@ telecosim_add_test(controller_allocation_test
 
 telecosim_add_test(master_test
   SOURCES master/config_test.cpp master/execution_test.cpp master/metrics_test.cpp
-    master/frequency_response_test.cpp master/comparison_test.cpp
+    master/frequency_response_test.cpp master/comparison_test.cpp master/statistics_test.cpp
+    master/trial_engine_test.cpp
   LINK_LIBRARIES telecosim::master
   FMUS first_order_lag joint_controller reference c_oscillator probe)
+
+telecosim_add_test(tuning_test
+  SOURCES commissioning/tuning_test.cpp
+  LINK_LIBRARIES telecosim::commissioning
+  FMUS first_order_lag joint_controller reference)
 
 telecosim_add_test(cli_test
   SOURCES master/cli_test.cpp

@@ -208,6 +208,9 @@ class JointController final : public Slave {
       try {
         if (c.algorithm == ctl::Algorithm::kPid) {
           laws.emplace_back(ctl::Pid(c.pid[a], s));
+        } else if (c.algorithm == ctl::Algorithm::kFullCommand) {
+          // The stopped axis's band is the axis tolerance.
+          laws.emplace_back(ctl::FullCommand(real(at(kTolerance, a)), s.output_min, s.output_max));
         } else {
           laws.emplace_back(ctl::FopidP(c.fopid[a], s));
         }
@@ -388,7 +391,9 @@ std::vector<Variable> variables() {
   v.push_back(boolean_output("estop_latched", kEstopLatched, "e-stop active"));
   v.push_back(boolean_output("trajectory_done", kTrajectoryDone, "last waypoint reached"));
   v.push_back(boolean_output("point_timed_out", kPointTimedOut, "a waypoint was not reached"));
-  v.push_back(string_parameter("algorithm", kAlgorithm, "fopid_p", "pid | fopid_p"));
+  v.push_back(string_parameter(
+      "algorithm", kAlgorithm, "fopid_p",
+      "pid | fopid_p | full_command (full valve toward the set point until reached: a bound)"));
   v.push_back(string_parameter("anti_windup", kAntiWindup, "back_calculation",
                                "none | back_calculation | conditional_integration"));
   v.push_back(string_parameter("fractional_method", kFractionalMethod, "grunwald_letnikov",

@@ -83,11 +83,13 @@ class Reference final : public Slave {
  private:
   void write(double t) {
     for (std::size_t a = 0; a < kAxisCount; ++a) {
+      // A trajectory axis is shifted by its signal offset (a whole
+      // trajectory moved, e.g. to randomise the starting configuration).
       const ctl::Sample s = column_[a] >= 0
                                 ? ctl::sample(*trajectory_, static_cast<std::size_t>(column_[a]),
                                               t - start_time_s_, interpolation_)
                                 : ctl::evaluate(specs_[a], t);
-      real(at(kRef, a)) = s.position;
+      real(at(kRef, a)) = s.position + (column_[a] >= 0 ? specs_[a].offset : 0.0);
       real(at(kRefRate, a)) = s.velocity;
     }
   }
@@ -108,8 +110,9 @@ std::vector<Variable> variables() {
     v.push_back(real_output("refd." + n, at(kRefRate, a), u + "/s", "reference velocity"));
     v.push_back(string_parameter("signal." + n + ".kind", at(kKind, a), "hold",
                                  "hold | step | ramp | sine | chirp"));
-    v.push_back(real_parameter("signal." + n + ".offset", at(kOffset, a), 0.0, u,
-                               "value before the signal starts"));
+    v.push_back(real_parameter(
+        "signal." + n + ".offset", at(kOffset, a), 0.0, u,
+        "value before the signal starts; on a trajectory axis, added to its positions"));
     v.push_back(real_parameter("signal." + n + ".amplitude", at(kAmplitude, a), 0.0, u,
                                "step height, ramp rise, sine/chirp amplitude"));
     v.push_back(real_parameter("signal." + n + ".start_time_s", at(kStartTime, a), 0.0, "s",

@@ -72,14 +72,23 @@ class GainsFile {
 }  // namespace
 
 std::string_view to_string(Algorithm algorithm) {
-  return algorithm == Algorithm::kPid ? "pid" : "fopid_p";
+  switch (algorithm) {
+    case Algorithm::kPid:
+      return "pid";
+    case Algorithm::kFopidP:
+      return "fopid_p";
+    case Algorithm::kFullCommand:
+      return "full_command";
+  }
+  return "pid";
 }
 
 Algorithm parse_algorithm(std::string_view name) {
   if (name == "pid") return Algorithm::kPid;
   if (name == "fopid_p") return Algorithm::kFopidP;
+  if (name == "full_command") return Algorithm::kFullCommand;
   throw std::invalid_argument("unknown algorithm '" + std::string(name) +
-                              "' (valid: pid, fopid_p)");
+                              "' (valid: pid, fopid_p, full_command)");
 }
 
 void apply_gains_file(const std::filesystem::path& file, ControllerConfig& config) {

@@ -15,6 +15,7 @@
 #include "telecosim/hardware/can_channel.hpp"
 #include "telecosim/hardware/virtual_bus.hpp"
 #include "telecosim/hardware/virtual_ecu.hpp"
+#include "telecosim/master/cluster.hpp"
 #include "telecosim/master/comparison.hpp"
 #include "telecosim/master/config.hpp"
 #include "telecosim/master/csv_table.hpp"
@@ -23,6 +24,7 @@
 #include "telecosim/master/metrics.hpp"
 #include "telecosim/master/single_fmu.hpp"
 #include "telecosim/master/system.hpp"
+#include "tune_command.hpp"
 
 namespace {
 
@@ -117,18 +119,6 @@ void write_metrics_csv(const fs::path& file,
   }
 }
 
-Metrics metrics_of(const CsvTable& t, const std::string& ref, const std::string& meas,
-                   const std::string& cmd, const std::string& sat, double band) {
-  MetricsInput in;
-  in.time_s = t.column("time");
-  in.reference = t.column(ref);
-  in.measured = t.column(meas);
-  if (!cmd.empty()) in.command = t.column(cmd);
-  if (!sat.empty()) in.saturated = t.column(sat);
-  in.settling_band = band;
-  return compute_metrics(in);
-}
-
 int run_config(const std::string& path, const std::vector<std::string>& sets,
                std::optional<double> stop_time, const std::string& output,
                std::optional<double> real_time, bool validate_only) {
@@ -178,12 +168,8 @@ int run_config(const std::string& path, const std::vector<std::string>& sets,
   }
   if (!config.metrics.empty()) {
     const CsvTable table = read_csv(config.record.file);
-    std::vector<std::pair<std::string, Metrics>> all;
-    for (const MetricsConfig& m : config.metrics) {
-      all.emplace_back(m.name, metrics_of(table, m.reference, m.measured, m.command, m.saturated,
-                                          m.settling_band));
-      print_metrics(m.name, all.back().second);
-    }
+    const auto all = metrics_of(table, config.metrics);
+    for (const auto& [name, m] : all) print_metrics(name, m);
     fs::path json = config.record.file;
     json.replace_extension(".metrics.json");
     write_metrics_json(json, all);
@@ -284,7 +270,9 @@ int main(int argc, char** argv) {
       "compare", "run scenarios once per controller and print a Table-2-style comparison");
   compare_cmd->add_option("configs", compare_configs, "scenario configs (with a 'metrics' section)")
       ->required();
-  compare_cmd->add_option("--algorithms", algorithms_text, "comma-separated (default pid,fopid_p)");
+  compare_cmd->add_option(
+      "--algorithms", algorithms_text,
+      "comma-separated ALGORITHM or ALGORITHM@GAINS_FILE (default pid,fopid_p)");
   compare_cmd->add_option("--set", compare_sets, "override a parameter in every run");
   compare_cmd->add_option("--output-dir", output_dir, "where the result CSVs go (default results)");
   std::vector<std::string> compare_variations;
@@ -294,6 +282,31 @@ int main(int argc, char** argv) {
                           "randomise: comp.var[,comp.var...]=LOW:HIGH, one value per trial");
   compare_cmd->add_option("--trials", compare_trials, "runs per algorithm (metrics averaged)");
   compare_cmd->add_option("--seed", compare_seed, "trial k uses seed + k (default 1)");
+  int compare_jobs = 0;
+  compare_cmd->add_option("--jobs", compare_jobs, "threads (default 0 = every core)");
+
+  telecosim::cli::TuneArguments tune_args;
+  auto* tune_cmd = app.add_subcommand(
+      "tune", "tune the joint controller's gains on the scenarios, robust to randomised trials");
+  tune_cmd->add_option("configs", tune_args.configs, "scenario configs (with a 'metrics' section)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  tune_cmd->add_option("--algorithm", tune_args.algorithm,
+                       "pid | fopid_p (default: tuning.algorithm)");
+  tune_cmd->add_option("--jobs", tune_args.jobs, "threads per process (default 0 = every core)");
+  tune_cmd->add_option("--seed", tune_args.seed, "optimiser seed (tuning.optimiser.seed)");
+  tune_cmd->add_option("--trials", tune_args.trials, "randomised trials per candidate");
+  tune_cmd->add_option("--held-out", tune_args.held_out, "held-out trials for the report");
+  tune_cmd->add_option("--generations", tune_args.generations, "global search generations");
+  tune_cmd->add_option("--population", tune_args.population, "global search population");
+  tune_cmd->add_option("--local-evaluations", tune_args.local_evaluations, "local polish budget");
+  tune_cmd->add_option("--output-dir", tune_args.output_dir,
+                       "report, convergence (default results/tune)");
+  tune_cmd->add_option(
+      "--gains-out", tune_args.gains_out,
+      "gains YAML to write or update (default <output-dir>/gains_<algorithm>.yaml)");
+  tune_cmd->add_option("--evaluate", tune_args.evaluate,
+                       "only compare ALGORITHM[@GAINS_FILE],... on the held-out trials");
 
   std::string fr_config, fr_parameter, fr_input, fr_output, fr_frequencies,
       fr_out = "results/bode.csv";
@@ -376,14 +389,20 @@ int main(int argc, char** argv) {
     if (*ecu_cmd) return run_ecu(ecu_bus, ecu_urdf, ecu_parameters, ecu_step_s, ecu_real_time);
     if (*compare_cmd) {
       std::vector<fs::path> files(compare_configs.begin(), compare_configs.end());
-      const auto algorithms = split(algorithms_text);
+      std::vector<Variant> variants;
+      for (const std::string& v : split(algorithms_text)) variants.push_back(Variant::parse(v));
       fs::create_directories(output_dir);
-      ComparisonOptions options{compare_sets, {}, compare_trials, compare_seed};
+      ComparisonOptions options{compare_sets, {}, compare_trials, compare_seed, compare_jobs};
       for (const std::string& v : compare_variations)
         options.variations.push_back(Variation::parse(v));
-      const auto rows = compare(files, algorithms, options, output_dir);
-      std::printf("%s", format_table(rows, algorithms).c_str());
+      const auto rows = compare(files, variants, options, output_dir);
+      if (Cluster::get().root()) std::printf("%s", format_table(rows, variants).c_str());
       return 0;
+    }
+    if (*tune_cmd) {
+      for (int i = 0; i < argc; ++i)
+        tune_args.command_line += (i ? " " : "") + std::string(argv[i]);
+      return telecosim::cli::tune_command(tune_args);
     }
     if (*fr_cmd) {
       const auto algorithms = split(algorithms_text);
@@ -435,7 +454,11 @@ int main(int argc, char** argv) {
     }
     if (*metrics_cmd) {
       const CsvTable table = read_csv(table_path);
-      const Metrics m = metrics_of(table, ref, meas, cmd, sat, band);
+      const Metrics m = metrics_of(table, MetricsConfig{.reference = ref,
+                                                        .measured = meas,
+                                                        .command = cmd,
+                                                        .saturated = sat,
+                                                        .settling_band = band});
       print_metrics(meas + " vs " + ref, m);
       if (!json.empty()) write_metrics_json(json, {{meas, m}});
       if (!csv.empty()) write_metrics_csv(csv, {{meas, m}});

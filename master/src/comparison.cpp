@@ -1,13 +1,13 @@
 #include "telecosim/master/comparison.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <random>
 #include <sstream>
 #include <stdexcept>
 
-#include "telecosim/master/csv_table.hpp"
-#include "telecosim/master/execution.hpp"
+#include "telecosim/master/trial_engine.hpp"
 
 namespace telecosim::master {
 namespace {
@@ -19,7 +19,47 @@ std::string cell(const std::optional<double>& v, const char* format = "%.3f") {
   return buffer;
 }
 
+/// Metrics cross the trial engine flattened: metric_rows order, NaN = n/a.
+std::vector<double> flatten(const std::vector<std::pair<std::string, Metrics>>& all) {
+  std::vector<double> values;
+  for (const auto& [_, m] : all) {
+    for (const auto& [__, v] : metric_rows(m)) values.push_back(v.value_or(std::nan("")));
+  }
+  return values;
+}
+
+Metrics unflatten(const std::vector<double>& values, std::size_t entry) {
+  const std::size_t per = metric_rows(Metrics{}).size();
+  std::vector<std::optional<double>> rows;
+  for (std::size_t k = 0; k < per; ++k) {
+    const double v = values.at(entry * per + k);
+    rows.push_back(std::isnan(v) ? std::nullopt : std::optional(v));
+  }
+  return metrics_from_rows(rows);
+}
+
+std::string file_label(std::string label) {
+  std::replace(label.begin(), label.end(), '@', '_');
+  return label;
+}
+
 }  // namespace
+
+Variant Variant::parse(const std::string& text) {
+  Variant v;
+  const std::size_t at = text.find('@');
+  v.algorithm = text.substr(0, at);
+  if (v.algorithm.empty()) throw std::invalid_argument("variant '" + text + "': no algorithm");
+  v.label = v.algorithm;
+  if (at != std::string::npos) {
+    v.gains_file = std::filesystem::absolute(text.substr(at + 1));
+    if (!std::filesystem::is_regular_file(v.gains_file)) {
+      throw std::invalid_argument("variant '" + text + "': no gains file " + v.gains_file.string());
+    }
+    v.label += "@" + v.gains_file.stem().string();
+  }
+  return v;
+}
 
 Variation Variation::parse(const std::string& text) {
   const std::size_t eq = text.find('=');
@@ -45,126 +85,148 @@ Variation Variation::parse(const std::string& text) {
   return v;
 }
 
-namespace {
-
-/// One run of one scenario with one algorithm.
-ComparisonRun run_once(const std::filesystem::path& file, const std::string& algorithm,
-                       const ComparisonOptions& options, int trial,
-                       const std::filesystem::path& output_dir, ComparisonRow& row) {
-  Config config = load_config(file);
-  if (config.metrics.empty()) {
-    throw std::runtime_error(file.string() + ": a compared scenario needs a 'metrics' section");
-  }
-  for (const std::string& s : options.overrides) apply_override(config, s);
-  std::mt19937 rng(options.seed + static_cast<unsigned>(trial));
-  for (const Variation& v : options.variations) {
-    const double value = std::uniform_real_distribution<double>(v.low, v.high)(rng);
-    for (const std::string& name : v.variables) {
-      apply_override(config, name + "=" + std::to_string(value));
-    }
-  }
-  apply_override(config, config.comparison.controller + ".algorithm=" + algorithm);
-  const std::string suffix = options.trials > 1 ? "_" + std::to_string(trial) : "";
-  config.record.file = std::filesystem::absolute(output_dir) /
-                       (file.stem().string() + "_" + algorithm + suffix + ".csv");
-  row.title = config.comparison.title;
-  row.paper = config.comparison.paper;
-  System system(config);
-  const RunReport report = run(system);
-  if (!report.ok) {
-    throw std::runtime_error(file.string() + " with " + algorithm + ": " + report.error);
-  }
-  ComparisonRun r{algorithm, config.record.file, {}, 0, std::nullopt, std::nullopt};
-  const CsvTable table = read_csv(config.record.file);
-  double nrmse = 0, nmae = 0;
-  int normalised = 0;
-  for (const MetricsConfig& m : config.metrics) {
-    MetricsInput in;
-    in.time_s = table.column("time");
-    in.reference = table.column(m.reference);
-    in.measured = table.column(m.measured);
-    if (!m.command.empty()) in.command = table.column(m.command);
-    if (!m.saturated.empty()) in.saturated = table.column(m.saturated);
-    in.settling_band = m.settling_band;
-    const Metrics metrics = compute_metrics(in);
-    r.iae += metrics.iae;
-    if (metrics.nrmse_percent && metrics.nmae_percent) {
-      nrmse += *metrics.nrmse_percent;
-      nmae += *metrics.nmae_percent;
-      ++normalised;
-    }
-    r.metrics.emplace_back(m.name, metrics);
-  }
-  if (normalised > 0) {
-    r.mean_nrmse_percent = nrmse / normalised;
-    r.mean_nmae_percent = nmae / normalised;
-  }
-  return r;
-}
-
-}  // namespace
-
 std::vector<ComparisonRow> compare(const std::vector<std::filesystem::path>& configs,
-                                   const std::vector<std::string>& algorithms,
+                                   const std::vector<Variant>& variants,
                                    const ComparisonOptions& options,
                                    const std::filesystem::path& output_dir) {
   const int trials = std::max(1, options.trials);
+  std::vector<Config> scenarios;
   std::vector<ComparisonRow> rows;
   for (const std::filesystem::path& file : configs) {
+    Config config = load_config(file);
+    if (config.metrics.empty()) {
+      throw std::runtime_error(file.string() + ": a compared scenario needs a 'metrics' section");
+    }
+    for (const std::string& s : options.overrides) apply_override(config, s);
     ComparisonRow row;
-    for (const std::string& algorithm : algorithms) {
-      // Averages over the trials; the last trial's per-axis metrics are kept.
-      ComparisonRun mean{algorithm, {}, {}, 0, std::nullopt, std::nullopt};
+    row.title = config.comparison.title;
+    row.paper = config.comparison.paper;
+    rows.push_back(std::move(row));
+    scenarios.push_back(std::move(config));
+  }
+  // One trial per scenario, variant and draw; draw k is the same for every variant.
+  std::vector<Trial> list;
+  for (std::size_t s = 0; s < scenarios.size(); ++s) {
+    const Config& config = scenarios[s];
+    for (const Variant& variant : variants) {
+      for (int trial = 0; trial < trials; ++trial) {
+        Trial t{s, {}};
+        std::mt19937 rng(options.seed + static_cast<unsigned>(trial));
+        for (const Variation& v : options.variations) {
+          const double value = std::uniform_real_distribution<double>(v.low, v.high)(rng);
+          for (const std::string& name : v.variables) {
+            t.overrides.push_back(name + "=" + std::to_string(value));
+          }
+        }
+        const std::string& controller = config.comparison.controller;
+        t.overrides.push_back(controller + ".algorithm=" + variant.algorithm);
+        if (!variant.gains_file.empty()) {
+          t.overrides.push_back(controller + ".gains_file=" + variant.gains_file.string());
+        }
+        const std::string suffix = trials > 1 ? "_" + std::to_string(trial) : "";
+        t.results_file =
+            std::filesystem::absolute(output_dir) /
+            (config.file.stem().string() + "_" + file_label(variant.label) + suffix + ".csv");
+        list.push_back(std::move(t));
+      }
+    }
+  }
+  TrialEngine engine(
+      scenarios,
+      [](std::size_t, const Config& config, const CsvTable& table, const RunReport& report) {
+        if (!report.ok) return std::vector<double>{};
+        return flatten(metrics_of(table, config.metrics));
+      },
+      options.jobs);
+  const std::vector<TrialOutcome> outcomes = engine.run(list);
+
+  std::size_t next = 0;
+  for (std::size_t s = 0; s < scenarios.size(); ++s) {
+    ComparisonRow& row = rows[s];
+    for (const Variant& variant : variants) {
+      ComparisonRun run{variant.label, {}, {}, 0, std::nullopt, std::nullopt, {}, {}};
       double nrmse = 0, nmae = 0;
       int normalised = 0;
-      for (int trial = 0; trial < trials; ++trial) {
-        ComparisonRun r = run_once(file, algorithm, options, trial, output_dir, row);
-        mean.iae += r.iae / trials;
-        if (r.mean_nrmse_percent && r.mean_nmae_percent) {
-          nrmse += *r.mean_nrmse_percent;
-          nmae += *r.mean_nmae_percent;
-          ++normalised;
+      for (int trial = 0; trial < trials; ++trial, ++next) {
+        const TrialOutcome& o = outcomes[next];
+        if (!o.ok) {
+          throw std::runtime_error(scenarios[s].file.string() + " with " + variant.label +
+                                   (trials > 1 ? " (trial " + std::to_string(trial) + ")" : "") +
+                                   ": " + o.error);
         }
-        mean.results = r.results;
-        mean.metrics = std::move(r.metrics);
+        run.metrics.clear();
+        double iae = 0;
+        for (std::size_t e = 0; e < scenarios[s].metrics.size(); ++e) {
+          const Metrics m = unflatten(o.values, e);
+          iae += m.iae;
+          if (m.nrmse_percent && m.nmae_percent) {
+            nrmse += *m.nrmse_percent;
+            nmae += *m.nmae_percent;
+            ++normalised;
+          }
+          run.metrics.emplace_back(scenarios[s].metrics[e].name, m);
+        }
+        run.trial_iae.push_back(iae);
+        run.results = list[next].results_file;
       }
+      run.iae_summary = summarise(run.trial_iae);
+      run.iae = run.iae_summary.mean;
       if (normalised > 0) {
-        mean.mean_nrmse_percent = nrmse / normalised;
-        mean.mean_nmae_percent = nmae / normalised;
+        run.mean_nrmse_percent = nrmse / normalised;
+        run.mean_nmae_percent = nmae / normalised;
       }
-      row.runs.push_back(std::move(mean));
+      row.runs.push_back(std::move(run));
     }
-    rows.push_back(std::move(row));
+    if (trials > 1 && row.runs.size() >= 2) {
+      row.test = wilcoxon_signed_rank(row.runs[0].trial_iae, row.runs[1].trial_iae);
+    }
   }
   return rows;
 }
 
 std::string format_table(const std::vector<ComparisonRow>& rows,
-                         const std::vector<std::string>& algorithms) {
+                         const std::vector<Variant>& variants) {
   double largest = 0;
+  bool trials = false;
   for (const ComparisonRow& row : rows) {
     for (const ComparisonRun& r : row.runs) largest = std::max(largest, r.iae);
+    trials = trials || row.test.has_value();
   }
   std::string out =
       "normalised IAE (each divided by the largest IAE of this table), mean NRMSE / NMAE [%]\n";
+  if (trials) {
+    out += "mean over trials ± 95 % confidence half-width; p: Wilcoxon signed-rank, " +
+           variants[0].label + " vs " +
+           variants[std::min<std::size_t>(1, variants.size() - 1)].label + ", paired trials\n";
+  }
+  const int width = std::max(10, trials ? 16 : 10);
   char line[512];
   std::snprintf(line, sizeof line, "%-26s", "test");
   out += line;
-  for (const std::string& a : algorithms) {
-    std::snprintf(line, sizeof line, " %10s", a.c_str());
+  for (const Variant& v : variants) {
+    std::snprintf(line, sizeof line, " %*s", width, v.label.c_str());
     out += line;
   }
   out += "   imp.(%)";
-  for (const std::string& a : algorithms) {
-    std::snprintf(line, sizeof line, " %11s", ("paper " + a).c_str());
+  if (trials) out += "         p";
+  for (const Variant& v : variants) {
+    std::snprintf(line, sizeof line, " %11s", ("paper " + v.algorithm).c_str());
     out += line;
   }
-  out += " paper imp.   NRMSE per algorithm   NMAE per algorithm\n";
+  out += " paper imp.   NRMSE per variant   NMAE per variant\n";
   for (const ComparisonRow& row : rows) {
     std::snprintf(line, sizeof line, "%-26s", row.title.c_str());
     out += line;
     for (const ComparisonRun& r : row.runs) {
-      std::snprintf(line, sizeof line, " %10.3f", largest > 0 ? r.iae / largest : 0.0);
+      const double scale = largest > 0 ? 1 / largest : 0.0;
+      if (trials) {
+        char value[64];
+        std::snprintf(value, sizeof value, "%.3f ± %.3f", r.iae * scale,
+                      r.iae_summary.half_width * scale);
+        std::snprintf(line, sizeof line, " %*s", width + 1, value);  // '±' is two bytes
+      } else {
+        std::snprintf(line, sizeof line, " %*.3f", width, r.iae * scale);
+      }
       out += line;
     }
     std::optional<double> improvement;
@@ -173,10 +235,18 @@ std::string format_table(const std::vector<ComparisonRow>& rows,
     }
     std::snprintf(line, sizeof line, " %9s", cell(improvement, "%.1f").c_str());
     out += line;
+    if (trials) {
+      std::snprintf(
+          line, sizeof line, " %9s",
+          cell(row.test ? std::optional(row.test->p_value) : std::nullopt, "%.2g").c_str());
+      out += line;
+    }
     std::vector<std::optional<double>> paper;
-    for (const std::string& a : algorithms) {
-      const auto it = row.paper.find(a);
-      paper.push_back(it == row.paper.end() ? std::nullopt : std::optional(it->second));
+    for (const Variant& v : variants) {
+      // The paper's values are for its Table 1 gains: shown beside those only.
+      const auto it = row.paper.find(v.algorithm);
+      paper.push_back(it == row.paper.end() || !v.gains_file.empty() ? std::nullopt
+                                                                     : std::optional(it->second));
       std::snprintf(line, sizeof line, " %11s", cell(paper.back()).c_str());
       out += line;
     }

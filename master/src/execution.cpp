@@ -87,6 +87,8 @@ class Runner {
     if (recorder_) {
       recorder_->flush();
       report_.rows = recorder_->rows();
+    } else if (options_.table != nullptr && !options_.table->columns.empty()) {
+      report_.rows = options_.table->rows();
     }
     report_.wall_time_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -138,7 +140,7 @@ class Runner {
 
   void build_recording() {
     const Config& c = system_.config();
-    if (c.record.file.empty()) return;
+    if (c.record.file.empty() && options_.table == nullptr) return;
     std::vector<CsvRecorder::Column> columns;
     std::map<std::pair<std::size_t, VariableType>, std::size_t> group;
     for (const VariableRef& r : system_.recorded()) {
@@ -150,7 +152,19 @@ class Runner {
       columns.push_back({r.name, r.unit});
     }
     row_.resize(columns.size());
-    recorder_ = std::make_unique<CsvRecorder>(c.record.file, columns);
+    if (!c.record.file.empty()) recorder_ = std::make_unique<CsvRecorder>(c.record.file, columns);
+    if (CsvTable* t = options_.table) {
+      *t = CsvTable{};
+      t->names.push_back("time");
+      t->units.push_back("s");
+      for (const CsvRecorder::Column& column : columns) {
+        t->names.push_back(column.name);
+        t->units.push_back(column.unit);
+      }
+      t->columns.resize(t->names.size());
+      const auto rows = static_cast<std::size_t>(steps_ / c.record.decimation + 1);
+      for (std::vector<double>& column : t->columns) column.reserve(rows);
+    }
   }
 
   void initialise() {
@@ -163,6 +177,7 @@ class Runner {
     }
     for (std::size_t k : system_.order()) move_inputs(k);
     for (Component& comp : system_.components()) comp.instance->exit_initialization_mode();
+    if (options_.after_initialisation) options_.after_initialisation(system_);
     for (const std::string& w : system_.warnings()) report_.warnings.push_back(w);
   }
 
@@ -257,7 +272,7 @@ class Runner {
   }
 
   void record(SimDuration t) {
-    if (!recorder_) return;
+    if (!recorder_ && options_.table == nullptr) return;
     for (RecordGroup& g : groups_) {
       const Instance& i = *system_.components()[g.component].instance;
       if (g.type == VariableType::kReal) {
@@ -274,7 +289,11 @@ class Runner {
         for (std::size_t k = 0; k < g.vrs.size(); ++k) row_[g.columns[k]] = ints_[k];
       }
     }
-    recorder_->write_row(to_seconds(t), row_);
+    if (recorder_) recorder_->write_row(to_seconds(t), row_);
+    if (CsvTable* table = options_.table) {
+      table->columns[0].push_back(to_seconds(t));
+      for (std::size_t k = 0; k < row_.size(); ++k) table->columns[k + 1].push_back(row_[k]);
+    }
   }
 
   void pace(std::chrono::steady_clock::time_point wall_start, SimDuration t) {

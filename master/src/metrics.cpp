@@ -142,4 +142,51 @@ std::vector<std::pair<std::string, std::optional<double>>> metric_rows(const Met
           {"saturated_fraction", m.saturated_fraction}};
 }
 
+Metrics metrics_from_rows(std::span<const std::optional<double>> v) {
+  if (v.size() != metric_rows(Metrics{}).size()) {
+    throw std::invalid_argument("metrics_from_rows: " + std::to_string(v.size()) + " values");
+  }
+  auto real = [&](std::size_t k) {
+    if (!v[k])
+      throw std::invalid_argument("metrics_from_rows: value " + std::to_string(k) + " missing");
+    return *v[k];
+  };
+  // The order of metric_rows above.
+  Metrics m;
+  m.rise_time_s = v[0];
+  m.overshoot_percent = v[1];
+  m.settling_time_s = v[2];
+  m.steady_state_error = real(3);
+  m.iae = real(4);
+  m.ise = real(5);
+  m.itae = real(6);
+  m.rmse = real(7);
+  m.nrmse_percent = v[8];
+  m.mae = real(9);
+  m.nmae_percent = v[10];
+  m.peak_error = real(11);
+  m.control_effort = v[12];
+  m.total_variation = v[13];
+  m.saturated_fraction = v[14];
+  return m;
+}
+
+Metrics metrics_of(const CsvTable& table, const MetricsConfig& entry) {
+  MetricsInput in;
+  in.time_s = table.column("time");
+  in.reference = table.column(entry.reference);
+  in.measured = table.column(entry.measured);
+  if (!entry.command.empty()) in.command = table.column(entry.command);
+  if (!entry.saturated.empty()) in.saturated = table.column(entry.saturated);
+  in.settling_band = entry.settling_band;
+  return compute_metrics(in);
+}
+
+std::vector<std::pair<std::string, Metrics>> metrics_of(const CsvTable& table,
+                                                        const std::vector<MetricsConfig>& entries) {
+  std::vector<std::pair<std::string, Metrics>> all;
+  for (const MetricsConfig& m : entries) all.emplace_back(m.name, metrics_of(table, m));
+  return all;
+}
+
 }  // namespace telecosim::master

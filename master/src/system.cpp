@@ -49,16 +49,22 @@ std::variant<double, int, bool, std::string> typed(const ScalarVariable& v, cons
 
 }  // namespace
 
-System::System(const Config& config) : config_(config) {
+std::shared_ptr<const fmu_import::Fmu> FmuLibrary::load(const std::filesystem::path& file) {
+  const std::lock_guard lock(mutex_);
+  auto& fmu = loaded_[file];
+  if (!fmu) fmu = fmu_import::Fmu::load(file);
+  return fmu;
+}
+
+System::System(const Config& config, FmuLibrary* library) : config_(config) {
   // One load (unpack, dlopen) per distinct FMU file, shared by its instances.
-  std::map<std::filesystem::path, std::shared_ptr<const fmu_import::Fmu>> loaded;
+  FmuLibrary own;
+  FmuLibrary& fmus = library != nullptr ? *library : own;
   for (const ComponentConfig& c : config_.components) {
     Component component;
     component.name = c.name;
     try {
-      auto& fmu = loaded[c.fmu];
-      if (!fmu) fmu = fmu_import::Fmu::load(c.fmu);
-      component.fmu = fmu;
+      component.fmu = fmus.load(c.fmu);
       component.instance = std::make_unique<fmu_import::Instance>(component.fmu, c.name);
     } catch (const fmu_import::FmuError& e) {
       throw ConfigError(c.origin, "component '" + c.name + "': " + e.what());

@@ -34,6 +34,12 @@ constexpr fmi2ValueReference kPumpPressure = kFirstOwnReal, kPumpFlow = kFirstOw
                              kFlowSharing = kFirstOwnReal + 2, kLoadPressure = kFirstOwnReal + 10,
                              kPayloadPosition = kFirstOwnReal + 20, kSwayAlong = kFirstOwnReal + 23,
                              kSwayAcross = kFirstOwnReal + 24, kSwingJoint = kFirstOwnReal + 25;
+// Scale factors on the parameter file's values, for domain randomisation and
+// what-if runs without editing the file.
+constexpr fmi2ValueReference kScaleFriction = kFirstOwnReal + 40,
+                             kScaleBacklash = kFirstOwnReal + 41,
+                             kScaleStiffness = kFirstOwnReal + 42,
+                             kScaleValveFlow = kFirstOwnReal + 43;
 
 class TelehandlerTwin final : public Slave {
  public:
@@ -135,10 +141,28 @@ class TelehandlerTwin final : public Slave {
           if (!j) throw std::runtime_error("the URDF has no joint '" + joint + "'");
           return r.joints[*j].type != pl::JointType::kPrismatic;
         });
+    auto scale = [&](fmi2ValueReference vr, const char* name) {
+      const double s = real(vr);
+      if (!(std::isfinite(s) && s > 0)) {
+        throw std::invalid_argument(std::string(name) + " must be finite and > 0 (got " +
+                                    std::to_string(s) + ")");
+      }
+      return s;
+    };
+    const double friction = scale(kScaleFriction, "scale.friction");
+    const double backlash = scale(kScaleBacklash, "scale.backlash");
+    const double stiffness = scale(kScaleStiffness, "scale.stiffness");
+    const double valve_flow = scale(kScaleValveFlow, "scale.valve_flow");
     for (pl::AxisParameters& a : p.axes) {
       a.friction = a.friction && boolean(kEnableFriction);
       a.backlash = a.backlash && boolean(kEnableBacklash);
       a.compliance = a.compliance && boolean(kEnableCompliance);
+      a.friction_law.static_effort *= friction;
+      a.friction_law.coulomb_effort *= friction;
+      a.friction_law.viscous *= friction;
+      a.backlash_half_gap *= backlash;
+      a.stiffness *= stiffness;
+      a.actuator.valve_flow_m3_s *= valve_flow;
     }
     for (std::size_t j = 0; j < kJoints.size(); ++j) joint_index_[j] = robot.find_joint(kJoints[j]);
     twin_ = std::make_unique<pl::Twin>(std::move(robot), std::move(p));
@@ -225,6 +249,17 @@ std::vector<Variable> variables() {
                             "rad",
                             k == 0 ? "cable swing about the winch joint frame's x (visualisation)"
                                    : "cable swing about the swung frame's y (visualisation)"));
+  }
+  for (const auto& [name, vr, what] :
+       {std::tuple{"scale.friction", kScaleFriction,
+                   "static, Coulomb and viscous friction of every axis (eq. 3)"},
+        std::tuple{"scale.backlash", kScaleBacklash, "backlash half-gap delta_b of every axis"},
+        std::tuple{"scale.stiffness", kScaleStiffness,
+                   "two-inertia stiffness K_m of every axis (eq. 2)"},
+        std::tuple{"scale.valve_flow", kScaleValveFlow,
+                   "valve flow at full opening of every axis (speed per command)"}}) {
+    v.push_back(
+        real_parameter(name, vr, 1.0, "1", std::string("factor on the parameter file's ") + what));
   }
   v.push_back(string_parameter("urdf_file", kUrdfFile, "",
                                "URDF of the machine; empty = resources/telehandler.urdf"));

@@ -22,12 +22,13 @@ TEST(Variation, ParsesVariablesAndRange) {
 TEST(ComparisonTable, NormalisesByTheLargestIaeAndComputesTheImprovement) {
   std::vector<ComparisonRow> rows(2);
   rows[0].title = "a";
-  rows[0].runs = {{"pid", {}, {}, 2.0, std::nullopt, std::nullopt},
-                  {"fopid_p", {}, {}, 1.0, std::nullopt, std::nullopt}};
+  rows[0].runs = {{.label = "pid", .iae = 2.0}, {.label = "fopid_p", .iae = 1.0}};
   rows[0].paper = {{"pid", 0.795}, {"fopid_p", 0.573}};
   rows[1].title = "b";
-  rows[1].runs = {{"pid", {}, {}, 4.0, 10.0, 5.0}, {"fopid_p", {}, {}, 3.0, 8.0, 4.0}};
-  const std::string t = format_table(rows, {"pid", "fopid_p"});
+  rows[1].runs = {
+      {.label = "pid", .iae = 4.0, .mean_nrmse_percent = 10.0, .mean_nmae_percent = 5.0},
+      {.label = "fopid_p", .iae = 3.0, .mean_nrmse_percent = 8.0, .mean_nmae_percent = 4.0}};
+  const std::string t = format_table(rows, {Variant::parse("pid"), Variant::parse("fopid_p")});
   EXPECT_NE(t.find("0.500      0.250      50.0       0.795       0.573       27.9"),
             std::string::npos)
       << t;

@@ -13,7 +13,9 @@
 
 namespace telecosim::controller {
 
-enum class Algorithm { kPid, kFopidP };
+/// kFullCommand: the full-command follower (full_command.hpp), the bound
+/// tuned controllers are measured against, not a law to commission with.
+enum class Algorithm { kPid, kFopidP, kFullCommand };
 [[nodiscard]] std::string_view to_string(Algorithm algorithm);
 /// @throws std::invalid_argument listing the valid names.
 [[nodiscard]] Algorithm parse_algorithm(std::string_view name);

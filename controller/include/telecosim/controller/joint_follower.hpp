@@ -11,13 +11,14 @@
 
 #include "telecosim/controller/axes.hpp"
 #include "telecosim/controller/fopid_p.hpp"
+#include "telecosim/controller/full_command.hpp"
 #include "telecosim/controller/pid.hpp"
 #include "telecosim/controller/trajectory.hpp"
 
 namespace telecosim::controller {
 
 /// The control law of one axis; the follower is the same for both.
-using AxisLaw = std::variant<Pid, FopidP>;
+using AxisLaw = std::variant<Pid, FopidP, FullCommand>;
 
 struct FollowerAxis {
   AxisKind kind = AxisKind::kRevolute;

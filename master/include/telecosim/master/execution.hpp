@@ -4,10 +4,12 @@
 /// Jacobi stepping, events, streamed CSV results, real-time pacing.
 
 #include <atomic>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "telecosim/master/csv_table.hpp"
 #include "telecosim/master/system.hpp"
 
 namespace telecosim::master {
@@ -18,6 +20,13 @@ struct RunOptions {
   /// Polled after every step; when set, the run finishes that step,
   /// terminates the FMUs and closes the results (SIGINT/SIGTERM).
   const std::atomic<bool>* stop = nullptr;
+  /// When set, the recorded variables (record.variables, decimation) also
+  /// go to this table, column "time" first, as read_csv would return the
+  /// file; with record.file empty, only here (trials that need no file).
+  CsvTable* table = nullptr;
+  /// Called once after fmi2ExitInitializationMode (e.g. to read the values
+  /// the FMUs settled on); an exception ends the run like an FMU error.
+  std::function<void(System&)> after_initialisation;
 };
 
 struct RunReport {

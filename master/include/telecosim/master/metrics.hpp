@@ -7,6 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "telecosim/master/config.hpp"
+#include "telecosim/master/csv_table.hpp"
+
 namespace telecosim::master {
 
 struct MetricsInput {
@@ -59,5 +62,19 @@ struct Metrics {
 /// Name/value pairs in a fixed order (n/a as nullopt), for tables and files.
 [[nodiscard]] std::vector<std::pair<std::string, std::optional<double>>> metric_rows(
     const Metrics& m);
+
+/// The inverse of metric_rows (its values, in its order).
+/// @throws std::invalid_argument for the wrong count or a missing value
+///         that is never n/a.
+[[nodiscard]] Metrics metrics_from_rows(std::span<const std::optional<double>> values);
+
+/// The metrics of one `metrics` entry over a results table (its reference,
+/// measured, command and saturated columns).
+/// @throws std::invalid_argument naming a missing column.
+[[nodiscard]] Metrics metrics_of(const CsvTable& table, const MetricsConfig& entry);
+
+/// Every entry of a config's `metrics` section, in order, by name.
+[[nodiscard]] std::vector<std::pair<std::string, Metrics>> metrics_of(
+    const CsvTable& table, const std::vector<MetricsConfig>& entries);
 
 }  // namespace telecosim::master

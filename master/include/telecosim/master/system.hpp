@@ -3,7 +3,9 @@
 /// A config turned into loaded FMUs, instances and resolved connections: what
 /// `telecosim validate` checks and `telecosim run` steps.
 
+#include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <variant>
 #include <vector>
@@ -44,6 +46,18 @@ struct Component {
   std::vector<Assignment> assignments;
 };
 
+/// Loaded FMUs shared by several Systems (trials run side by side): one
+/// unpack and dlopen per file for all of them. Thread-safe.
+class FmuLibrary {
+ public:
+  /// @throws fmu_import::FmuError as fmu_import::Fmu::load.
+  [[nodiscard]] std::shared_ptr<const fmu_import::Fmu> load(const std::filesystem::path& file);
+
+ private:
+  std::mutex mutex_;
+  std::map<std::filesystem::path, std::shared_ptr<const fmu_import::Fmu>> loaded_;
+};
+
 /// Move-only: owns the instances (index handles everywhere else).
 class System {
  public:
@@ -54,7 +68,8 @@ class System {
   ///   patterns whose sets differ, a connection into a non-input or between
   ///   different types, an input connected twice, an event on a connected or
   ///   non-Real input, an unparseable parameter value.
-  explicit System(const Config& config);
+  /// FMUs come from `library` when given (else each System loads its own).
+  explicit System(const Config& config, FmuLibrary* library = nullptr);
 
   System(System&&) = default;
   System& operator=(System&&) = default;

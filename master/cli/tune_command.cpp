@@ -1,0 +1,190 @@
+#include "tune_command.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "telecosim/commissioning/tuning.hpp"
+#include "telecosim/master/cluster.hpp"
+
+namespace telecosim::cli {
+namespace {
+
+namespace fs = std::filesystem;
+namespace cm = telecosim::commissioning;
+using master::Cluster;
+
+/// Top-level sections of a gains YAML: key -> its text with the comment
+/// lines just above it, in file order.
+std::vector<std::pair<std::string, std::string>> sections(const std::string& text) {
+  std::vector<std::pair<std::string, std::string>> out;
+  std::string pending;  // comments not yet attached
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    const bool top = !line.empty() && line[0] != ' ' && line[0] != '#';
+    if (top) {
+      out.emplace_back(line.substr(0, line.find(':')), pending + line + "\n");
+      pending.clear();
+    } else if (!line.empty() && line[0] == '#') {
+      pending += line + "\n";
+    } else if (!out.empty()) {
+      out.back().second += line + "\n";
+    }
+  }
+  return out;
+}
+
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+std::string merge_gains_sections(const std::string& existing, const std::string& update) {
+  auto merged = sections(existing);
+  for (const auto& [key, text] : sections(update)) {
+    auto it =
+        std::find_if(merged.begin(), merged.end(), [&](const auto& s) { return s.first == key; });
+    if (it == merged.end()) {
+      merged.emplace_back(key, text);
+    } else if (key == "settings" && it->second != text) {
+      throw std::runtime_error("the gains file already has different 'settings'");
+    } else {
+      it->second = text;
+    }
+  }
+  std::string out;
+  for (const auto& [_, text] : merged) out += text;
+  return out;
+}
+
+int tune_command(const TuneArguments& args) {
+  const Cluster& cluster = Cluster::get();
+  // The tuning section: from the one config that has it, else defaults.
+  std::optional<fs::path> with_section;
+  for (const std::string& c : args.configs) {
+    if (read_text(c).find("\ntuning:") == std::string::npos) continue;
+    if (with_section) {
+      throw std::invalid_argument("both " + with_section->string() + " and " + c +
+                                  " have a 'tuning' section; keep one");
+    }
+    with_section = c;
+  }
+  cm::TuningConfig config =
+      cm::load_tuning_config(with_section.value_or(args.configs.front()), args.algorithm);
+  if (args.seed) config.optimiser.seed = *args.seed;
+  if (args.trials) config.randomisation.trials = *args.trials;
+  if (args.held_out) config.held_out_trials = *args.held_out;
+  if (args.generations) config.optimiser.generations = *args.generations;
+  if (args.population) config.optimiser.population = *args.population;
+  if (args.local_evaluations) config.optimiser.local_evaluations = *args.local_evaluations;
+  const std::vector<fs::path> files(args.configs.begin(), args.configs.end());
+  const auto wall_start = std::chrono::steady_clock::now();
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  };
+  cm::Tuner tuner(files, config, args.jobs);
+  const fs::path out_dir = args.output_dir;
+  if (cluster.root()) fs::create_directories(out_dir);
+
+  if (!args.evaluate.empty()) {
+    std::vector<master::Variant> variants;
+    std::stringstream list(args.evaluate);
+    for (std::string v; std::getline(list, v, ',');) {
+      if (!v.empty()) variants.push_back(master::Variant::parse(v));
+    }
+    const auto results = cm::evaluate_variants(tuner, variants);
+    if (cluster.root()) {
+      std::printf("%s", cm::held_out_report(tuner, results, false).c_str());
+      std::ofstream(out_dir / "evaluation.md") << cm::held_out_report(tuner, results, true);
+    }
+    return 0;
+  }
+
+  const std::size_t dimension = tuner.variables().size();
+  const int per_generation = config.optimiser.population;
+  const int budget = config.optimiser.population * (config.optimiser.generations + 1) +
+                     (config.optimiser.local != "none" ? config.optimiser.local_evaluations : 0);
+  if (cluster.root()) {
+    std::fprintf(stderr,
+                 "tune %s: %zu free gains on %zu axes, %zu scenarios x %d trials per candidate, "
+                 "%d workers (%d threads x %d ranks); bound computed in %.1f s\n",
+                 config.algorithm.c_str(), dimension, config.axes.size(), files.size(),
+                 config.randomisation.trials, tuner.engine().workers(), tuner.engine().jobs(),
+                 cluster.size(), elapsed());
+  }
+  const double start_s = elapsed();
+  const cm::Minimum best = tuner.optimise([&](const cm::Evaluation& e) {
+    if (!cluster.root()) return;
+    const int n = e.index + 1;
+    if (n % per_generation != 0 && n != budget) return;
+    const double t = elapsed() - start_s;
+    const double rate = n / t;
+    std::fprintf(stderr,
+                 "%s %4d  evaluations %5d/%d  best %.5g  %.1f evaluations/s (%.0f trials/s)  ETA "
+                 "%.0f s\n",
+                 e.phase == 0 ? "generation" : "local     ", n / per_generation, n, budget, e.best,
+                 rate,
+                 rate * static_cast<double>(tuner.scenarios().size()) * config.randomisation.trials,
+                 std::max(0.0, (budget - n) / rate));
+  });
+  const std::vector<double> gains = tuner.from_unit(best.x);
+  const double tune_s = elapsed() - start_s;
+  const double baseline_objective = best.history.front().value;
+
+  // Held-out check: the scenario's own gains vs the tuned ones, loaded from
+  // the gains file written (so the file is what is tested).
+  const fs::path gains_file = args.gains_out.empty()
+                                  ? out_dir / ("gains_" + config.algorithm + ".yaml")
+                                  : fs::path(args.gains_out);
+  std::ostringstream header;
+  header << "Tuned " << config.algorithm
+         << " gains (telecosim tune; docs/tuning.md), produced by:\n  " << args.command_line << "\n"
+         << "objective (training, " << config.randomisation.trials
+         << " trials): " << baseline_objective << " -> " << best.value << " in " << best.evaluations
+         << " evaluations";
+  if (cluster.root()) {
+    std::string text = tuner.gains_yaml(gains, header.str());
+    if (fs::exists(gains_file)) text = merge_gains_sections(read_text(gains_file), text);
+    if (gains_file.has_parent_path()) fs::create_directories(gains_file.parent_path());
+    std::ofstream(gains_file) << text;
+    std::ofstream conv(out_dir / "convergence.csv");
+    conv << "evaluation,phase,objective,best\n";
+    for (const cm::Evaluation& e : best.history) {
+      conv << e.index << "," << (e.phase == 0 ? "global" : "local") << "," << e.value << ","
+           << e.best << "\n";
+    }
+  }
+  // Every rank needs the file before the held-out runs read it.
+  (void)cluster.all_gather("");
+  const auto results = cm::evaluate_variants(
+      tuner,
+      {master::Variant{config.algorithm + "@baseline", config.algorithm, {}},
+       master::Variant{config.algorithm + "@tuned", config.algorithm, fs::absolute(gains_file)}});
+  if (cluster.root()) {
+    std::printf("%s gains: objective %.5g -> %.5g (%d evaluations, %.1f s, %.2f evaluations/s)\n",
+                config.algorithm.c_str(), baseline_objective, best.value, best.evaluations, tune_s,
+                best.evaluations / tune_s);
+    for (std::size_t i = 0; i < dimension; ++i) {
+      std::printf("  %-22s %12.6g -> %12.6g\n", tuner.variables()[i].c_str(), tuner.baseline()[i],
+                  gains[i]);
+    }
+    std::printf("wrote %s\n\n%s", gains_file.c_str(),
+                cm::held_out_report(tuner, results, false).c_str());
+    std::ofstream report(out_dir / ("report_" + config.algorithm + ".md"));
+    report << "# `telecosim tune` " << config.algorithm << "\n\n```\n"
+           << args.command_line
+           << "\n```\n\nObjective over the training trials: " << baseline_objective << " → "
+           << best.value << " (" << best.evaluations << " evaluations, " << tune_s << " s).\n\n"
+           << cm::held_out_report(tuner, results, true);
+  }
+  return 0;
+}
+
+}  // namespace telecosim::cli

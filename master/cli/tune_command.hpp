@@ -1,0 +1,36 @@
+#pragma once
+/// @file
+/// `telecosim tune`: options and the command (commissioning/ does the work).
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace telecosim::cli {
+
+struct TuneArguments {
+  std::vector<std::string> configs;
+  std::optional<std::string> algorithm;
+  int jobs = 0;
+  std::optional<unsigned> seed;
+  std::optional<int> trials;
+  std::optional<int> held_out;
+  std::optional<int> generations;
+  std::optional<int> population;
+  std::optional<int> local_evaluations;
+  std::string output_dir = "results/tune";
+  std::string gains_out;  ///< default <output_dir>/gains_<algorithm>.yaml
+  std::string evaluate;   ///< comma-separated variants: evaluate only
+  std::string command_line;
+};
+
+/// @return the process exit code.
+int tune_command(const TuneArguments& args);
+
+/// Replace (or add) the top-level sections of `update` in `existing` (gains
+/// YAML text), keeping every other section with the comment lines above it.
+/// @throws std::runtime_error if both hold a different `settings` section.
+[[nodiscard]] std::string merge_gains_sections(const std::string& existing,
+                                               const std::string& update);
+
+}  // namespace telecosim::cli

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Re-creates examples/gains/tuned.yaml: tunes the PID and the FOPID-P on the
+# three Table 2 scenarios (randomised payload, configuration and twin
+# parameters; docs/tuning.md), then compares all four controllers on the
+# held-out trials. Run it again whenever the twin changes. Reports, the
+# convergence history and figures go to results/tune/.
+#   scripts/tune-shipped.sh            # this machine's cores
+#   MPIRUN="mpirun -n 2" scripts/tune-shipped.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scenarios=(examples/step_response.yaml examples/disturbance.yaml examples/variable_setpoint.yaml)
+tune=(${MPIRUN:-} build/default/master/telecosim tune "${scenarios[@]}" --output-dir results/tune
+      --gains-out examples/gains/tuned.yaml --trials 6 --population 16 --generations 50
+      --local-evaluations 150)
+rm -f examples/gains/tuned.yaml
+"${tune[@]}" --algorithm pid
+"${tune[@]}" --algorithm fopid_p
+${MPIRUN:-} build/default/master/telecosim tune "${scenarios[@]}" --output-dir results/tune \
+  --evaluate pid,fopid_p,pid@examples/gains/tuned.yaml,fopid_p@examples/gains/tuned.yaml

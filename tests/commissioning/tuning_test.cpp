@@ -1,0 +1,176 @@
+#include "telecosim/commissioning/tuning.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+namespace telecosim::commissioning {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kTau = 0.4, kStep = 0.3, kStepTime = 0.505, kH = 0.01, kStop = 6.0;
+constexpr double kWeight = 0.3;  // on the command's total variation
+
+/// A P loop on a first-order lag: IAE falls and the command's total
+/// variation grows with K_p, so IAE + w TV has one minimum.
+fs::path lag_scenario(const std::string& name, const std::string& tuning) {
+  const fs::path file = fs::temp_directory_path() / name;
+  std::ofstream(file)
+      << "simulation: {stop_time_s: 6, step_size_s: 0.01, order: [ref, plant, ctrl]}\n"
+         "components:\n"
+         "  ref:\n"
+         "    fmu: " TELECOSIM_REFERENCE_FMU
+         "\n"
+         "    parameters: {signal.luff.kind: step, signal.luff.amplitude: 0.3,\n"
+         "                 signal.luff.start_time_s: 0.505}\n"
+         "  ctrl:\n"
+         "    fmu: " TELECOSIM_JOINT_CONTROLLER_FMU
+         "\n"
+         "    parameters: {algorithm: pid, pid.ki.luff: 0, pid.kd.luff: 0}\n"
+         "  plant:\n"
+         "    fmu: " TELECOSIM_FIRST_ORDER_LAG_FMU
+         "\n"
+         "    parameters: {tau_s: 0.4}\n"
+         "connections:\n"
+         "  - ref.ref.luff -> ctrl.ref.luff\n"
+         "  - ctrl.cmd.luff -> plant.u\n"
+         "  - plant.y -> ctrl.q.luff\n"
+         "metrics:\n"
+         "  - {name: luff, reference: ref.ref.luff, measured: plant.y}\n"
+      << tuning;
+  return file;
+}
+
+const std::string kTuning =
+    "tuning:\n"
+    "  algorithm: pid\n"
+    "  axes: [luff]\n"
+    "  free: {kp: {low: 0.1, high: 3.0}}\n"
+    "  objective:\n"
+    "    weights: {iae: 1, total_variation: 0.3, limit_cycle: 0}\n"
+    "    error_floor: 1.0\n"
+    "  randomisation: {trials: 1, draw: [], shift: [], scale: {}}\n"
+    "  optimiser: {generations: 15, population: 6, local_evaluations: 40}\n"
+    "  held_out: {trials: 2}\n";
+
+/// The loop by hand: ZOH lag y+ = u + (y - u) a, a = exp(-h/tau); the
+/// controller's command from the inputs of the step it takes (Gauss-Seidel
+/// ref, plant, ctrl); IAE by the trapezoidal rule, TV = sum |du|; both
+/// divided by the normaliser max(bound IAE, error_floor T) = T.
+double objective_by_hand(double kp) {
+  const double a = std::exp(-kH / kTau);
+  double y = 0, u = 0, e_previous = 0, iae = 0, tv = 0;
+  const int steps = static_cast<int>(std::lround(kStop / kH));
+  for (int n = 0; n < steps; ++n) {
+    const double t = (n + 1) * kH;
+    const double r = t >= kStepTime ? kStep : 0.0;
+    y = u + (y - u) * a;
+    const double e = r - y;
+    const double u_next = std::clamp(kp * e, -1.0, 1.0);
+    iae += 0.5 * kH * (std::abs(e) + std::abs(e_previous));
+    tv += std::abs(u_next - u);
+    u = u_next;
+    e_previous = e;
+  }
+  return iae / kStop + kWeight * tv / kStop;
+}
+
+TEST(Tune, FindsTheOptimumOfAKnownLoop) {
+  const fs::path file = lag_scenario("tune_lag.yaml", kTuning);
+  Tuner tuner({file}, load_tuning_config(file), 1);
+  ASSERT_EQ(tuner.variables(), std::vector<std::string>{"pid.kp.luff"});
+  // The objective equals the hand computation at any gain...
+  for (double kp : {0.5, 1.7, 2.9}) {
+    EXPECT_NEAR(tuner.objective({kp}), objective_by_hand(kp), 1e-9 * objective_by_hand(kp)) << kp;
+  }
+  // ... and the optimiser finds its minimum (a fine scan of the hand formula).
+  double best_kp = 0, best = 1e300;
+  for (double kp = 0.1; kp <= 3.0; kp += 1e-4) {
+    if (const double j = objective_by_hand(kp); j < best) {
+      best = j;
+      best_kp = kp;
+    }
+  }
+  ASSERT_GT(best_kp, 0.5);
+  ASSERT_LT(best_kp, 2.9);  // interior
+  const Minimum m = tuner.optimise();
+  const double kp = tuner.from_unit(m.x).at(0);
+  EXPECT_NEAR(kp, best_kp, 0.01 * best_kp);
+  EXPECT_NEAR(m.value, best, 1e-6 * best);
+
+  // Determinism: the same gains and objective on two threads.
+  Tuner two({file}, load_tuning_config(file), 2);
+  const Minimum m2 = two.optimise();
+  EXPECT_EQ(m2.x, m.x);
+  EXPECT_EQ(m2.value, m.value);
+  EXPECT_EQ(m2.evaluations, m.evaluations);
+}
+
+TEST(Tune, ACandidateWhoseRunFailsIsScoredAsALoss) {
+  std::string fopid = kTuning;
+  fopid.replace(fopid.find("algorithm: pid"), 14, "algorithm: fopid_p");
+  fopid.replace(fopid.find("kp: {low: 0.1, high: 3.0}"), 25, "lambda: {low: 0.5, high: 1.5}");
+  const fs::path file = lag_scenario("tune_lag_fail.yaml", fopid);
+  Tuner tuner({file}, load_tuning_config(file), 1);
+  // Integral order 0: the FOPID-P refuses it at initialisation, the run
+  // fails at t = 0: failure_penalty x (2 - 0).
+  EXPECT_DOUBLE_EQ(tuner.objective({0.0}), 2000.0);
+  EXPECT_LT(tuner.objective({1.0}), 10.0);
+}
+
+TEST(Tune, TheGainsFileLoadsAndReproducesTheObjective) {
+  const fs::path file = lag_scenario("tune_lag_file.yaml", kTuning);
+  Tuner tuner({file}, load_tuning_config(file), 1);
+  const fs::path gains = fs::temp_directory_path() / "tune_lag_gains.yaml";
+  std::ofstream(gains) << tuner.gains_yaml({1.234}, "test");
+  const auto results = evaluate_variants(tuner, {master::Variant::parse("pid@" + gains.string())});
+  const auto direct = tuner.held_out(tuner.gain_overrides({1.234}));
+  ASSERT_EQ(results.at(0).runs.size(), 1u);
+  for (std::size_t k = 0; k < direct[0].size(); ++k) {
+    ASSERT_TRUE(results[0].runs[0][k].ok) << results[0].runs[0][k].error;
+    EXPECT_DOUBLE_EQ(results[0].runs[0][k].axes[0].iae, direct[0][k].axes[0].iae);
+  }
+}
+
+/// The error for a tuning section, which must name file and line.
+std::string error_of(const std::string& section) {
+  const fs::path file = lag_scenario("tune_bad.yaml", section);
+  try {
+    (void)load_tuning_config(file);
+  } catch (const master::ConfigError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(TuningConfig, BadSectionsNameFileAndLine) {
+  // The section starts on line 19 of the scenario file.
+  const std::string where = (fs::temp_directory_path() / "tune_bad.yaml").string() + ":";
+  EXPECT_NE(error_of("tuning:\n  free: {kq: {low: 1, high: 2}}\n")
+                .find(where + "20: unknown fopid_p gain 'kq'"),
+            std::string::npos)
+      << error_of("tuning:\n  free: {kq: {low: 1, high: 2}}\n");
+  EXPECT_NE(error_of("tuning:\n  free:\n    kp: {low: 2, high: 2}\n").find(where + "21:"),
+            std::string::npos);
+  EXPECT_NE(error_of("tuning:\n  free:\n    kp: {low: 3, high: 2}\n").find("low must be < high"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of("tuning:\n  free:\n    kp: {low: 0, high: 2}\n").find("log scale needs low > 0"),
+      std::string::npos);
+  const std::string metric = error_of("tuning:\n  objective:\n    weights: {itse: 1}\n");
+  EXPECT_NE(metric.find(where + "21: unknown key 'itse'"), std::string::npos) << metric;
+  EXPECT_NE(metric.find("iae"), std::string::npos);  // lists the valid ones
+  EXPECT_NE(error_of("tuning:\n  algorithm: lqr\n").find(where + "20: unknown algorithm 'lqr'"),
+            std::string::npos);
+  EXPECT_NE(error_of("tuning:\n  randomisation: {trials: 0}\n").find(where + "20:"),
+            std::string::npos);
+  EXPECT_NE(error_of("tuning:\n  optimiser: {global: simplex}\n").find("unknown global optimiser"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace telecosim::commissioning
