@@ -75,7 +75,8 @@ telecosim_add_test(tuning_test
 telecosim_add_test(cli_test
   SOURCES master/cli_test.cpp
   LINK_LIBRARIES telecosim::master
-  FMUS first_order_lag)
+  FMUS first_order_lag joint_controller reference)
+target_include_directories(cli_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/commissioning)
 add_dependencies(cli_test telecosim)
 target_compile_definitions(cli_test PRIVATE TELECOSIM_EXECUTABLE="$<TARGET_FILE:telecosim>")
 

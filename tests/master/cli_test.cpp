@@ -13,6 +13,7 @@
 #include <fstream>
 #include <thread>
 
+#include "lag_tuning_scenario.hpp"
 #include "master_test_util.hpp"
 #include "telecosim/master/csv_table.hpp"
 
@@ -157,6 +158,43 @@ TEST(Cli, MetricsVerbReadsAResultsFile) {
   const Result e = telecosim({"metrics", results.string(), "--ref", "rr", "--meas", "y"}, dir);
   EXPECT_EQ(e.exit_code, 1);
   EXPECT_THAT(e.output, HasSubstr("no column 'rr' (did you mean 'r'?)"));
+}
+
+/// The tuned gains (the gains file without its comment lines) and the
+/// objective line of a `tune` run.
+std::string tuned(const Result& r, const std::filesystem::path& gains) {
+  std::ifstream in(gains);
+  std::string out;
+  for (std::string line; std::getline(in, line);) {
+    if (!line.starts_with("#")) out += line + "\n";
+  }
+  const std::size_t at = r.output.find("gains: objective");
+  return out + (at == std::string::npos ? "no objective" : r.output.substr(at, r.output.find('(', at) - at));
+}
+
+TEST(Cli, TuneGivesTheSameGainsOnOneThreadTwoThreadsAndTwoMpiRanks) {
+  TempDir dir;
+  const auto config = test::lag_scenario("cli_tune_lag.yaml", test::kTuning);
+  auto tune = [&](const std::string& prefix, const std::string& jobs, const std::string& name) {
+    const auto gains = dir.path() / (name + ".yaml");
+    const auto log = dir.path() / (name + ".txt");
+    const std::string command = prefix + " " + TELECOSIM_EXECUTABLE + " tune '" + config.string() +
+                                "' --jobs " + jobs + " --output-dir '" + (dir.path() / name).string() +
+                                "' --gains-out '" + gains.string() + "' > '" + log.string() + "' 2>&1";
+    const int status = std::system(command.c_str());
+    std::ifstream in(log);
+    const Result r{WEXITSTATUS(status), std::string((std::istreambuf_iterator<char>(in)), {})};
+    EXPECT_EQ(r.exit_code, 0) << command << "\n" << r.output;
+    return tuned(r, gains);
+  };
+  const std::string one = tune("", "1", "one");
+  EXPECT_THAT(one, HasSubstr("pid:\n  slew:"));
+  EXPECT_EQ(tune("", "2", "two"), one);
+  // Open MPI refuses root unless told; CI runs as root on 2 cores.
+  EXPECT_EQ(tune("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -n 2 "
+                 "--oversubscribe",
+                 "1", "mpi"),
+            one);
 }
 
 }  // namespace
