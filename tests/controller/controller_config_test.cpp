@@ -59,7 +59,7 @@ std::string error_of(const std::string& text) {
 
 TEST(GainsFile, ErrorsNameTheLineAndTheValidKeys) {
   EXPECT_THAT(error_of("algorithm: lqr\n"),
-              HasSubstr("bad.yaml:1: unknown algorithm 'lqr' (valid: pid, fopid_p)"));
+              HasSubstr("bad.yaml:1: unknown algorithm 'lqr' (valid: pid, fopid_p, full_command)"));
   EXPECT_THAT(error_of("pid:\n  default: {kp: 1, kq: 2}\n"),
               HasSubstr(":2: unknown key 'kq' in pid.default (valid: kd, ki, kp)"));
   EXPECT_THAT(error_of("pid:\n  boom: {kp: 1}\n"), HasSubstr(":2: unknown axis 'boom'"));

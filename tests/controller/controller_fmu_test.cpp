@@ -114,7 +114,7 @@ TEST(JointControllerFmu, BadParametersFailAtInitialisationWithTheReason) {
       },
       "memory_length must be >= 1");
   expect_init_error([](Instance& c) { set_string(c, "algorithm", "lqr"); },
-                    "unknown algorithm 'lqr' (valid: pid, fopid_p)");
+                    "unknown algorithm 'lqr' (valid: pid, fopid_p, full_command)");
   expect_init_error([](Instance& c) { set_string(c, "fractional_method", "fft"); },
                     "unknown fractional method 'fft'");
   const auto bad = std::filesystem::temp_directory_path() / "telecosim-bad-gains.yaml";

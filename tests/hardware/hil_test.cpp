@@ -112,7 +112,7 @@ TEST(TelehandlerCanFmu, HasEveryVariableOfTheTwinUnchanged) {
   // Every twin variable but its model files, enable_* switches and what
   // only a model can observe (the hydraulic circuit, the swinging payload).
   auto twin_only = [](const std::string& n) {
-    for (const char* prefix : {"enable_", "pump_", "flow_sharing", "load_pressure.",
+    for (const char* prefix : {"enable_", "scale.", "pump_", "flow_sharing", "load_pressure.",
                                "payload_position.", "payload_sway_", "joint.payload_swing_"}) {
       if (n.rfind(prefix, 0) == 0) return true;
     }

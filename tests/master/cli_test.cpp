@@ -169,7 +169,8 @@ std::string tuned(const Result& r, const std::filesystem::path& gains) {
     if (!line.starts_with("#")) out += line + "\n";
   }
   const std::size_t at = r.output.find("gains: objective");
-  return out + (at == std::string::npos ? "no objective" : r.output.substr(at, r.output.find('(', at) - at));
+  return out + (at == std::string::npos ? "no objective"
+                                        : r.output.substr(at, r.output.find('(', at) - at));
 }
 
 TEST(Cli, TuneGivesTheSameGainsOnOneThreadTwoThreadsAndTwoMpiRanks) {
@@ -179,8 +180,9 @@ TEST(Cli, TuneGivesTheSameGainsOnOneThreadTwoThreadsAndTwoMpiRanks) {
     const auto gains = dir.path() / (name + ".yaml");
     const auto log = dir.path() / (name + ".txt");
     const std::string command = prefix + " " + TELECOSIM_EXECUTABLE + " tune '" + config.string() +
-                                "' --jobs " + jobs + " --output-dir '" + (dir.path() / name).string() +
-                                "' --gains-out '" + gains.string() + "' > '" + log.string() + "' 2>&1";
+                                "' --jobs " + jobs + " --output-dir '" +
+                                (dir.path() / name).string() + "' --gains-out '" + gains.string() +
+                                "' > '" + log.string() + "' 2>&1";
     const int status = std::system(command.c_str());
     std::ifstream in(log);
     const Result r{WEXITSTATUS(status), std::string((std::istreambuf_iterator<char>(in)), {})};

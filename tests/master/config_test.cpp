@@ -78,7 +78,7 @@ TEST(Config, BadFilesNameTheLine) {
   EXPECT_THAT(
       error_of(header() + kOneLag + "recorder: {}\n"),
       HasSubstr("c.yaml:5: unknown key 'recorder' in the config (valid: comparison, components, "
-                "connections, events, metrics, record, simulation)"));
+                "connections, events, metrics, record, simulation, tuning)"));
   EXPECT_THAT(error_of(header() + kOneLag + "connections:\n  - a.y => b.u\n"),
               HasSubstr("c.yaml:6: a connection is 'component.output -> component.input'"));
   EXPECT_THAT(error_of(header() + kOneLag + "events:\n  - {time_s: 1, set: a.u}\n"),
