@@ -31,3 +31,10 @@ telecosim_warnings(can_codec_bench)
 add_executable(vbus_bench vbus_bench.cpp)
 target_link_libraries(vbus_bench PRIVATE telecosim::hardware)
 telecosim_warnings(vbus_bench)
+
+add_executable(trial_bench trial_bench.cpp)
+target_link_libraries(trial_bench PRIVATE telecosim::master)
+telecosim_warnings(trial_bench)
+add_dependencies(trial_bench telehandler_twin_fmu joint_controller_fmu reference_fmu)
+target_compile_definitions(trial_bench PRIVATE
+  TELECOSIM_STEP_RESPONSE="${PROJECT_SOURCE_DIR}/examples/step_response.yaml")

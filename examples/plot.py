@@ -6,6 +6,8 @@ python3-matplotlib).
       reference vs measured per axis (one line per run) and the commands
   plot.py bode BODE.csv --out bode.png
       closed-loop gain and phase per algorithm (from `telecosim freqresp`)
+  plot.py convergence CONVERGENCE.csv [...] --out conv.png
+      objective per evaluation and best so far (from `telecosim tune`)
 
 Run files are named <scenario>_<algorithm>.csv by `telecosim compare`; the
 algorithm is taken from the name.
@@ -36,9 +38,13 @@ def read(path):
 
 def label(path):
     stem = os.path.splitext(os.path.basename(path))[0]
+    names = {"pid": "PID", "fopid_p": "FOPID-P"}
     for algorithm in ("fopid_p", "pid"):
         if stem.endswith("_" + algorithm):
-            return {"pid": "PID", "fopid_p": "FOPID-P"}[algorithm]
+            return names[algorithm]
+        for gains in ("tuned", "table1"):
+            if stem.endswith(f"_{algorithm}_{gains}"):
+                return f"{names[algorithm]} ({gains})"
     return stem
 
 
@@ -95,18 +101,39 @@ def bode(args):
     print(f"wrote {args.out}")
 
 
+def convergence(args):
+    fig, ax = plt.subplots(figsize=(8, 4))
+    for path in args.runs:
+        with open(path, newline="") as f:
+            rows = list(csv.DictReader(f))
+        n = [int(r["evaluation"]) for r in rows]
+        name = os.path.basename(os.path.dirname(os.path.abspath(path))) if len(args.runs) == 1 else path
+        name = args.labels.split(",")[args.runs.index(path)] if args.labels else name
+        ax.semilogy(n, [float(r["objective"]) for r in rows], ".", ms=2, alpha=0.3)
+        ax.semilogy(n, [float(r["best"]) for r in rows], lw=1.5, label=f"{name}: best so far")
+    ax.set_xlabel("evaluation")
+    ax.set_ylabel("objective (training trials)")
+    ax.grid(alpha=0.3, which="both")
+    ax.legend()
+    fig.suptitle(args.title or "Tuning convergence")
+    fig.tight_layout()
+    fig.savefig(args.out, dpi=110)
+    print(f"wrote {args.out}")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("kind", choices=["response", "bode"])
+    parser.add_argument("kind", choices=["response", "bode", "convergence"])
     parser.add_argument("runs", nargs="+")
     parser.add_argument("--axes", default="luff")
     parser.add_argument("--out", required=True)
     parser.add_argument("--title", default="")
+    parser.add_argument("--labels", default="", help="convergence: comma-separated curve names")
     args = parser.parse_args()
     for p in args.runs:
         if not os.path.exists(p):
             sys.exit(f"{p}: no such file")
-    (response if args.kind == "response" else bode)(args)
+    {"response": response, "bode": bode, "convergence": convergence}[args.kind](args)
 
 
 if __name__ == "__main__":

@@ -154,7 +154,7 @@ int tune_command(const TuneArguments& args) {
     if (fs::exists(gains_file)) text = merge_gains_sections(read_text(gains_file), text);
     if (gains_file.has_parent_path()) fs::create_directories(gains_file.parent_path());
     std::ofstream(gains_file) << text;
-    std::ofstream conv(out_dir / "convergence.csv");
+    std::ofstream conv(out_dir / ("convergence_" + config.algorithm + ".csv"));
     conv << "evaluation,phase,objective,best\n";
     for (const cm::Evaluation& e : best.history) {
       conv << e.index << "," << (e.phase == 0 ? "global" : "local") << "," << e.value << ","
