@@ -192,8 +192,11 @@ TEST(Cli, TuneGivesTheSameGainsOnOneThreadTwoThreadsAndTwoMpiRanks) {
   const std::string one = tune("", "1", "one");
   EXPECT_THAT(one, HasSubstr("pid:\n  slew:"));
   EXPECT_EQ(tune("", "2", "two"), one);
-  // Open MPI refuses root unless told; CI runs as root on 2 cores.
-  EXPECT_EQ(tune("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -n 2 "
+  // Open MPI refuses root unless told; CI runs as root on 2 cores. Open MPI
+  // leaks its own plugins' memory at exit: no leak check for its ranks
+  // (every other run of the binary keeps it).
+  EXPECT_EQ(tune("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
+                 "ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0 mpirun -n 2 "
                  "--oversubscribe",
                  "1", "mpi"),
             one);
