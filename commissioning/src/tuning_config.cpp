@@ -62,7 +62,7 @@ T range(const Reader& r, const YAML::Node& node, const std::string& what) {
 
 std::map<std::string, GainBounds> default_free_gains(const std::string& algorithm) {
   std::map<std::string, GainBounds> f{
-      {"kp", {0.05, 100, true}}, {"ki", {0.01, 100, true}}, {"kd", {1e-4, 10, true}}};
+      {"kp", {0.05, 100, true}}, {"ki", {0.1, 100, true}}, {"kd", {1e-4, 10, true}}};
   if (algorithm == "fopid_p") {
     f["lambda"] = {0.5, 1.5, false};
     f["mu"] = {0.5, 1.5, false};
