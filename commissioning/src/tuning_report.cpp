@@ -33,6 +33,10 @@ double mean_of(const std::vector<RunOutcome>& runs, std::size_t axis) {
 
 }  // namespace
 
+bool limit_cycle(double rms, double closed_valve_rms, double threshold) {
+  return rms > threshold && rms > 1.5 * closed_valve_rms;
+}
+
 std::vector<VariantResult> evaluate_variants(Tuner& tuner,
                                              const std::vector<master::Variant>& variants) {
   std::vector<VariantResult> results;
@@ -41,7 +45,22 @@ std::vector<VariantResult> evaluate_variants(Tuner& tuner,
     std::vector<std::string> overrides{controller + ".algorithm=" + v.algorithm};
     if (!v.gains_file.empty())
       overrides.push_back(controller + ".gains_file=" + v.gains_file.string());
-    results.push_back({v.label, tuner.held_out(overrides)});
+    VariantResult r{v.label, tuner.held_out(overrides), {}};
+    const auto& axes = tuner.config().axes;
+    r.closed_valve_rms.assign(r.runs.size(), std::vector<std::vector<double>>(
+                                                 tuner.config().held_out_trials,
+                                                 std::vector<double>(axes.size(), 0.0)));
+    for (std::size_t a = 0; a < axes.size(); ++a) {
+      std::vector<std::string> closed = overrides;
+      closed.push_back(controller + ".enabled." + axes[a] + "=false");
+      const auto runs = tuner.held_out(closed);
+      for (std::size_t s = 0; s < runs.size(); ++s) {
+        for (std::size_t k = 0; k < runs[s].size(); ++k) {
+          r.closed_valve_rms[s][k][a] = runs[s][k].axes[a].limit_cycle_rms;
+        }
+      }
+    }
+    results.push_back(std::move(r));
   }
   return results;
 }
@@ -106,9 +125,11 @@ std::string held_out_report(Tuner& tuner, const std::vector<VariantResult>& vari
     }
     row(cells);
   }
-  out += "\nPer axis: mean IAE / mean bound IAE; worst limit-cycle RMS over the final " +
-         format("%g", c.hold_window_s) + " s of any trial (threshold " +
-         format("%g", c.limit_cycle_threshold) + ").\n\n";
+  out += "\nPer axis: mean IAE / mean bound IAE; the largest RMS of q about its mean over the "
+         "final " + format("%g", c.hold_window_s) + " s of any trial, and in brackets the same "
+         "with that axis's valve closed; LC = a sustained limit cycle (RMS > " +
+         format("%g", c.limit_cycle_threshold) + " and > 1.5 x the closed-valve RMS of the "
+         "same trial).\n\n";
   std::vector<std::string> axis_header{"scenario / axis"};
   for (const VariantResult& v : variants) {
     axis_header.push_back(v.label + " IAE/bound");
@@ -124,9 +145,17 @@ std::string held_out_report(Tuner& tuner, const std::vector<VariantResult>& vari
       const double bound = mean_of(tuner.held_out_bound()[s], a);
       for (const VariantResult& v : variants) {
         cells.push_back(scored && bound > 0 ? format("%.2f", mean_of(v.runs[s], a) / bound) : "—");
-        double worst = 0;
-        for (const RunOutcome& r : v.runs[s]) worst = std::max(worst, r.axes[a].limit_cycle_rms);
-        cells.push_back(format("%.2g", worst) + (worst > c.limit_cycle_threshold ? " LC" : ""));
+        double worst = 0, worst_closed = 0;
+        bool cycling = false;
+        for (std::size_t k = 0; k < v.runs[s].size(); ++k) {
+          const double rms = v.runs[s][k].axes[a].limit_cycle_rms;
+          const double closed = v.closed_valve_rms.empty() ? 0.0 : v.closed_valve_rms[s][k][a];
+          worst = std::max(worst, rms);
+          worst_closed = std::max(worst_closed, closed);
+          cycling = cycling || limit_cycle(rms, closed, c.limit_cycle_threshold);
+        }
+        cells.push_back(format("%.2g", worst) + " (" + format("%.2g", worst_closed) + ")" +
+                        (cycling ? " LC" : ""));
       }
       row(cells);
     }

@@ -116,12 +116,21 @@ class Tuner {
 /// Held-out comparison of controller variants (e.g. Table 1 vs tuned), per
 /// scenario: the summed IAE of its metrics axes per trial, mean ± 95 % CI,
 /// the Wilcoxon signed-rank p-value of each variant against the first, the
-/// full-command bound, per-axis IAE / bound, and the largest limit-cycle
-/// amplitude of any tuned axis.
+/// full-command bound, per-axis IAE / bound, and the largest hold-window RMS
+/// of each tuned axis, flagged where it is a limit cycle (limit_cycle()).
 struct VariantResult {
   std::string label;
   std::vector<std::vector<RunOutcome>> runs;  ///< [scenario][trial]
+  /// The same trials with one axis's valve held closed (its control
+  /// disabled, the others as the variant): how much that axis oscillates
+  /// without its controller, [scenario][trial][axis].
+  std::vector<std::vector<std::vector<double>>> closed_valve_rms;
 };
+
+/// A sustained limit cycle: the hold-window RMS above the threshold and
+/// above 1.5 x what the axis does with its valve closed (a payload swinging
+/// on a compliant joint oscillates without any controller; that is not one).
+[[nodiscard]] bool limit_cycle(double rms, double closed_valve_rms, double threshold);
 
 [[nodiscard]] std::string held_out_report(Tuner& tuner, const std::vector<VariantResult>& variants,
                                           bool markdown);

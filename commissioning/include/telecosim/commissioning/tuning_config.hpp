@@ -31,7 +31,7 @@ struct ObjectiveWeights {
   double settling_time = 0;
   double total_variation = 0;
   double saturated_fraction = 0;
-  double limit_cycle = 1;
+  double limit_cycle = 2;
 };
 
 enum class Risk { kMean, kMeanPlusStd, kCvar };
