@@ -33,7 +33,8 @@ double trials_per_second(const Config& scenario, int jobs, int trials) {
   for (int i = 0; i < trials; ++i) {
     list.push_back({0, {"plant.payload_mass_kg=" + std::to_string(1000.0 * i / trials)}, {}});
   }
-  (void)engine.run({list.front()});  // unpack the FMUs outside the timing
+  // Unpack the FMUs outside the timing, on every rank and thread.
+  (void)engine.run(std::vector<Trial>(static_cast<std::size_t>(engine.workers()), list.front()));
   const auto start = std::chrono::steady_clock::now();
   const auto outcomes = engine.run(list);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -10,8 +10,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scenarios=(examples/step_response.yaml examples/disturbance.yaml examples/variable_setpoint.yaml)
 tune=(${MPIRUN:-} build/default/master/telecosim tune "${scenarios[@]}" --output-dir results/tune
-      --gains-out examples/gains/tuned.yaml --trials 6 --population 16 --generations 50
-      --local-evaluations 150)
+      --gains-out examples/gains/tuned.yaml --trials 6 --population 16 --generations 100
+      --local-evaluations 200)
 rm -f examples/gains/tuned.yaml
 "${tune[@]}" --algorithm pid
 "${tune[@]}" --algorithm fopid_p

@@ -94,6 +94,13 @@ TEST(Tune, TheGainsFileLoadsAndReproducesTheObjective) {
   }
 }
 
+TEST(LimitCycle, IsWhatTheControllerSustainsBeyondTheClosedValveSway) {
+  EXPECT_FALSE(limit_cycle(0.0009, 0.0, 0.001));   // below the threshold
+  EXPECT_TRUE(limit_cycle(0.002, 0.0, 0.001));     // the axis is still without control
+  EXPECT_FALSE(limit_cycle(0.012, 0.010, 0.001));  // the load sways it anyway
+  EXPECT_TRUE(limit_cycle(0.016, 0.010, 0.001));   // the controller makes it 1.6x worse
+}
+
 /// The error for a tuning section, which must name file and line.
 std::string error_of(const std::string& section) {
   const fs::path file = lag_scenario("tune_bad.yaml", section);
