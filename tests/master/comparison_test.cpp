@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 namespace telecosim::master {
 namespace {
 
@@ -33,6 +35,28 @@ TEST(ComparisonTable, NormalisesByTheLargestIaeAndComputesTheImprovement) {
             std::string::npos)
       << t;
   EXPECT_NE(t.find("1.000      0.750      25.0"), std::string::npos) << t;
+}
+
+TEST(ComparisonTable, WithTrialsShowsTheConfidenceHalfWidthAndThePairedTest) {
+  std::vector<ComparisonRow> rows(1);
+  rows[0].title = "a";
+  const std::vector<double> pid{2.0, 2.2, 1.8, 2.1}, fopid{1.0, 1.1, 0.9, 1.2};
+  rows[0].runs = {{.label = "pid", .iae = 2.025, .trial_iae = pid, .iae_summary = summarise(pid)},
+                  {.label = "fopid_p@tuned",
+                   .iae = 1.05,
+                   .trial_iae = fopid,
+                   .iae_summary = summarise(fopid)}};
+  rows[0].test = wilcoxon_signed_rank(pid, fopid);
+  const std::string t = format_table(
+      rows, {Variant::parse("pid"), Variant{"fopid_p@tuned", "fopid_p", "tuned.yaml"}});
+  // 0.5 x the half-width of pid normalised by 2.025; every difference
+  // positive with n = 4: exact p = 2/16.
+  char expected[64];
+  std::snprintf(expected, sizeof expected, "1.000 ± %.3f", summarise(pid).half_width / 2.025);
+  EXPECT_NE(t.find(expected), std::string::npos) << t;
+  EXPECT_NE(t.find("0.12"), std::string::npos) << t;
+  EXPECT_NE(t.find("pid vs fopid_p@tuned"), std::string::npos) << t;
+  EXPECT_THROW((void)Variant::parse("pid@/no/such/gains.yaml"), std::invalid_argument);
 }
 
 }  // namespace
