@@ -56,18 +56,26 @@ bool same_value(const std::string& a, const std::string& b) {
   return a == b;
 }
 
+/// The metrics up to `metrics_until_s` (the scenario's own stop time); the
+/// hold-window RMS at the end of the run (which may hold on beyond it).
 AxisOutcome axis_outcome(const CsvTable& table, const std::string& controller,
-                         const std::string& axis, double hold_window_s) {
+                         const std::string& axis, double hold_window_s, double metrics_until_s) {
   AxisOutcome o;
   if (table.rows() < 2) return o;
   const auto& time = table.column("time");
   const auto& q = table.column(controller + ".q." + axis);
+  const auto rows = static_cast<std::size_t>(
+      std::upper_bound(time.begin(), time.end(), metrics_until_s + 1e-9) - time.begin());
+  if (rows < 2) return o;
+  auto prefix = [&](const std::string& name) {
+    return std::span<const double>(table.column(name)).first(rows);
+  };
   master::MetricsInput in;
-  in.time_s = time;
-  in.reference = table.column(controller + ".ref." + axis);
-  in.measured = q;
-  in.command = table.column(controller + ".cmd." + axis);
-  in.saturated = table.column(controller + ".saturated." + axis);
+  in.time_s = prefix("time");
+  in.reference = prefix(controller + ".ref." + axis);
+  in.measured = prefix(controller + ".q." + axis);
+  in.command = prefix(controller + ".cmd." + axis);
+  in.saturated = prefix(controller + ".saturated." + axis);
   const master::Metrics m = master::compute_metrics(in);
   o.iae = m.iae;
   o.overshoot_percent = m.overshoot_percent.value_or(0);
@@ -149,11 +157,12 @@ Tuner::Tuner(const std::vector<std::filesystem::path>& files, TuningConfig confi
             }
             return scenarios;
           }(),
-          [this](std::size_t, const Config&, const CsvTable& table, const RunReport&) {
+          [this](std::size_t scenario, const Config&, const CsvTable& table, const RunReport&) {
+            const double until = master::to_seconds(engine_.scenarios()[scenario].stop_time);
             std::vector<double> values;
             for (const std::string& a : config_.axes) {
               const AxisOutcome o =
-                  axis_outcome(table, config_.controller, a, config_.hold_window_s);
+                  axis_outcome(table, config_.controller, a, config_.hold_window_s, until);
               values.insert(values.end(),
                             {o.iae, o.overshoot_percent, o.settling_time_s, o.total_variation,
                              o.saturated_fraction, o.limit_cycle_rms});
@@ -282,7 +291,7 @@ Tuner::Tuner(const std::vector<std::filesystem::path>& files, TuningConfig confi
     bound_overrides_.push_back(config_.controller + ".slew_rate_per_s." + a + "=0");
   }
   training_bound_ = run_draws(training_, bound_overrides_);
-  held_out_bound_ = run_draws(testing_, bound_overrides_);
+  held_out_bound_ = run_draws(testing_, bound_overrides_, config_.sustain_s);
 }
 
 std::vector<double> Tuner::to_unit(const std::vector<double>& gains) const {
@@ -328,12 +337,16 @@ std::vector<std::string> Tuner::gain_overrides(const std::vector<double>& gains)
 }
 
 std::vector<std::vector<RunOutcome>> Tuner::run_draws(const std::vector<DrawOverrides>& draws,
-                                                      const std::vector<std::string>& overrides) {
+                                                      const std::vector<std::string>& overrides,
+                                                      double hold_on_s) {
   const std::size_t n = engine_.scenarios().size(), K = draws.size();
   std::vector<master::Trial> trials;
   for (std::size_t s = 0; s < n; ++s) {
     for (std::size_t k = 0; k < K; ++k) {
-      master::Trial t{s, draws[k][s], {}};
+      master::Trial t{s, draws[k][s], {}, {}};
+      if (hold_on_s > 0) {
+        t.stop_time_s = master::to_seconds(engine_.scenarios()[s].stop_time) + hold_on_s;
+      }
       t.overrides.insert(t.overrides.end(), overrides.begin(), overrides.end());
       trials.push_back(std::move(t));
     }
@@ -362,10 +375,14 @@ double Tuner::trial_objective(std::size_t k,
       const AxisOutcome& o = r.axes[a];
       const double normaliser =
           std::max(bound.ok ? bound.axes[a].iae : 0.0, config_.error_floor * T);
+      // What the axis does at the end with its valve closed (the follower
+      // has stopped there): a swinging load is not the controller's doing.
+      const double bound_rms = bound.ok ? bound.axes[a].limit_cycle_rms : 0.0;
       j += w.iae * o.iae / normaliser + w.overshoot * o.overshoot_percent / 100 +
            w.settling_time * o.settling_time_s / T + w.total_variation * o.total_variation / T +
            w.saturated_fraction * o.saturated_fraction +
-           w.limit_cycle * o.limit_cycle_rms / config_.limit_cycle_threshold;
+           w.limit_cycle * std::max(0.0, o.limit_cycle_rms - bound_rms) /
+               config_.limit_cycle_threshold;
     }
   }
   return j;
@@ -408,7 +425,7 @@ Minimum Tuner::optimise(const std::function<void(const Evaluation&)>& progress) 
 }
 
 std::vector<std::vector<RunOutcome>> Tuner::held_out(const std::vector<std::string>& overrides) {
-  return run_draws(testing_, overrides);
+  return run_draws(testing_, overrides, config_.sustain_s);
 }
 
 std::string Tuner::gains_yaml(const std::vector<double>& gains, const std::string& header) const {

@@ -136,7 +136,7 @@ TuningConfig load_tuning_config(const std::filesystem::path& path,
   if (const YAML::Node o = get("objective")) {
     r.keys(o, "objective",
            {"weights", "hold_window_s", "limit_cycle_threshold", "error_floor", "bound_band",
-            "failure_penalty"});
+            "sustain_s", "failure_penalty"});
     if (const YAML::Node w = o["weights"]) {
       r.keys(w, "objective.weights",
              {"iae", "overshoot", "settling_time", "total_variation", "saturated_fraction",

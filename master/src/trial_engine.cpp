@@ -57,6 +57,13 @@ TrialOutcome TrialEngine::run_one(const Trial& trial) {
     Config config = scenarios_[trial.scenario];
     for (const std::string& o : trial.overrides) apply_override(config, o);
     config.record.file = trial.results_file;
+    if (trial.stop_time_s) {
+      config.stop_time = from_seconds(*trial.stop_time_s);
+      if (config.stop_time <= config.start_time) {
+        throw std::invalid_argument("trial stop time " + std::to_string(*trial.stop_time_s) +
+                                    " s is not after the start");
+      }
+    }
     System system(config, &fmus_);
     CsvTable table;
     RunOptions options;

@@ -67,7 +67,9 @@ class Tuner {
   [[nodiscard]] Minimum optimise(const std::function<void(const Evaluation&)>& progress = {});
 
   /// Runs of `overrides` (on top of each held-out draw) on every held-out
-  /// trial: [scenario][trial].
+  /// trial: [scenario][trial]. Each holds on `sustain_s` past its stop time:
+  /// the metrics are those of the scenario, the hold-window RMS is taken at
+  /// the end (what is still oscillating then is sustained).
   [[nodiscard]] std::vector<std::vector<RunOutcome>> held_out(
       const std::vector<std::string>& overrides);
   /// The full-command follower on the held-out trials: [scenario][trial].
@@ -92,9 +94,11 @@ class Tuner {
   }
 
  private:
-  /// Every scenario on every draw with `overrides` on top: [scenario][draw].
+  /// Every scenario on every draw with `overrides` on top: [scenario][draw];
+  /// each run holding on `hold_on_s` past its stop time (metrics up to it).
   [[nodiscard]] std::vector<std::vector<RunOutcome>> run_draws(
-      const std::vector<DrawOverrides>& draws, const std::vector<std::string>& overrides);
+      const std::vector<DrawOverrides>& draws, const std::vector<std::string>& overrides,
+      double hold_on_s = 0);
   [[nodiscard]] double trial_objective(std::size_t draw,
                                        const std::vector<std::vector<RunOutcome>>& runs) const;
 

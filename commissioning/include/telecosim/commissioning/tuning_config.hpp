@@ -92,6 +92,9 @@ struct TuningConfig {
   double limit_cycle_threshold = 1e-3;  ///< rad or m: RMS about the mean that counts as sustained
   double error_floor = 1e-3;            ///< rad or m, normalises an axis that holds still
   double bound_band = 5e-3;       ///< rad or m: the full-command follower drives again beyond it
+  /// Held-out runs hold on this long past their stop time before the
+  /// limit-cycle window (a slow settling is not a sustained cycle).
+  double sustain_s = 10;
   double failure_penalty = 1000;  ///< per scenario whose run fails or faults
   Randomisation randomisation;
   OptimiserSettings optimiser;

@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,7 @@ struct Trial {
   std::size_t scenario = 0;            ///< index into the engine's scenarios
   std::vector<std::string> overrides;  ///< "component.variable=value", applied in order
   std::filesystem::path results_file;  ///< also write the results CSV here (empty: none)
+  std::optional<double> stop_time_s;   ///< replaces the scenario's stop time
 };
 
 struct TrialOutcome {
