@@ -36,6 +36,13 @@ def read(path):
     return columns
 
 
+def save(fig, args, default_title):
+    fig.suptitle(args.title or default_title)
+    fig.tight_layout()
+    fig.savefig(args.out, dpi=110)
+    print(f"wrote {args.out}")
+
+
 def label(path):
     stem = os.path.splitext(os.path.basename(path))[0]
     names = {"pid": "PID", "fopid_p": "FOPID-P"}
@@ -73,10 +80,7 @@ def response(args):
     ax.set_xlabel("time [s]")
     ax.grid(alpha=0.3)
     ax.legend(loc="best", fontsize=7, ncol=2)
-    fig.suptitle(args.title or "Reference vs measured and control effort")
-    fig.tight_layout()
-    fig.savefig(args.out, dpi=110)
-    print(f"wrote {args.out}")
+    save(fig, args, "Reference vs measured and control effort")
 
 
 def bode(args):
@@ -95,10 +99,7 @@ def bode(args):
     for ax in (gain, phase):
         ax.grid(alpha=0.3, which="both")
         ax.legend()
-    fig.suptitle(args.title or "Closed-loop frequency response")
-    fig.tight_layout()
-    fig.savefig(args.out, dpi=110)
-    print(f"wrote {args.out}")
+    save(fig, args, "Closed-loop frequency response")
 
 
 def convergence(args):
@@ -109,16 +110,15 @@ def convergence(args):
         n = [int(r["evaluation"]) for r in rows]
         name = os.path.basename(os.path.dirname(os.path.abspath(path))) if len(args.runs) == 1 else path
         name = args.labels.split(",")[args.runs.index(path)] if args.labels else name
-        ax.semilogy(n, [float(r["objective"]) for r in rows], ".", ms=2, alpha=0.3)
-        ax.semilogy(n, [float(r["best"]) for r in rows], lw=1.5, label=f"{name}: best so far")
+        (line,) = ax.semilogy(n, [float(r["best"]) for r in rows], lw=1.5,
+                              label=f"{name}: best so far")
+        ax.semilogy(n, [float(r["objective"]) for r in rows], ".", ms=2, alpha=0.3,
+                    color=line.get_color())
     ax.set_xlabel("evaluation")
     ax.set_ylabel("objective (training trials)")
     ax.grid(alpha=0.3, which="both")
     ax.legend()
-    fig.suptitle(args.title or "Tuning convergence")
-    fig.tight_layout()
-    fig.savefig(args.out, dpi=110)
-    print(f"wrote {args.out}")
+    save(fig, args, "Tuning convergence")
 
 
 def main():
