@@ -375,14 +375,10 @@ double Tuner::trial_objective(std::size_t k,
       const AxisOutcome& o = r.axes[a];
       const double normaliser =
           std::max(bound.ok ? bound.axes[a].iae : 0.0, config_.error_floor * T);
-      // What the axis does at the end with its valve closed (the follower
-      // has stopped there): a swinging load is not the controller's doing.
-      const double bound_rms = bound.ok ? bound.axes[a].limit_cycle_rms : 0.0;
       j += w.iae * o.iae / normaliser + w.overshoot * o.overshoot_percent / 100 +
            w.settling_time * o.settling_time_s / T + w.total_variation * o.total_variation / T +
            w.saturated_fraction * o.saturated_fraction +
-           w.limit_cycle * std::max(0.0, o.limit_cycle_rms - bound_rms) /
-               config_.limit_cycle_threshold;
+           w.limit_cycle * o.limit_cycle_rms / config_.limit_cycle_threshold;
     }
   }
   return j;
