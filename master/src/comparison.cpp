@@ -199,7 +199,8 @@ std::string format_table(const std::vector<ComparisonRow>& rows,
            variants[0].label + " vs " +
            variants[std::min<std::size_t>(1, variants.size() - 1)].label + ", paired trials\n";
   }
-  const int width = std::max(10, trials ? 16 : 10);
+  int width = trials ? 16 : 10;
+  for (const Variant& v : variants) width = std::max(width, static_cast<int>(v.label.size()));
   char line[512];
   std::snprintf(line, sizeof line, "%-26s", "test");
   out += line;
@@ -209,7 +210,9 @@ std::string format_table(const std::vector<ComparisonRow>& rows,
   }
   out += "   imp.(%)";
   if (trials) out += "         p";
+  // The paper's values are for its Table 1 gains: columns for those only.
   for (const Variant& v : variants) {
+    if (!v.gains_file.empty()) continue;
     std::snprintf(line, sizeof line, " %11s", ("paper " + v.algorithm).c_str());
     out += line;
   }
@@ -243,10 +246,9 @@ std::string format_table(const std::vector<ComparisonRow>& rows,
     }
     std::vector<std::optional<double>> paper;
     for (const Variant& v : variants) {
-      // The paper's values are for its Table 1 gains: shown beside those only.
+      if (!v.gains_file.empty()) continue;
       const auto it = row.paper.find(v.algorithm);
-      paper.push_back(it == row.paper.end() || !v.gains_file.empty() ? std::nullopt
-                                                                     : std::optional(it->second));
+      paper.push_back(it == row.paper.end() ? std::nullopt : std::optional(it->second));
       std::snprintf(line, sizeof line, " %11s", cell(paper.back()).c_str());
       out += line;
     }
