@@ -290,7 +290,7 @@ Tuner::Tuner(const std::vector<std::filesystem::path>& files, TuningConfig confi
                                number(config_.bound_band));
     bound_overrides_.push_back(config_.controller + ".slew_rate_per_s." + a + "=0");
   }
-  training_bound_ = run_draws(training_, bound_overrides_);
+  training_bound_ = run_draws(training_, bound_overrides_, config_.hold_on_s);
   held_out_bound_ = run_draws(testing_, bound_overrides_, config_.sustain_s);
 }
 
@@ -385,7 +385,7 @@ double Tuner::trial_objective(std::size_t k,
 }
 
 std::vector<double> Tuner::trial_objectives(const std::vector<double>& gains) {
-  const auto runs = run_draws(training_, gain_overrides(gains));
+  const auto runs = run_draws(training_, gain_overrides(gains), config_.hold_on_s);
   std::vector<double> j;
   for (std::size_t k = 0; k < training_.size(); ++k) j.push_back(trial_objective(k, runs));
   return j;

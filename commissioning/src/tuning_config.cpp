@@ -136,7 +136,7 @@ TuningConfig load_tuning_config(const std::filesystem::path& path,
   if (const YAML::Node o = get("objective")) {
     r.keys(o, "objective",
            {"weights", "hold_window_s", "limit_cycle_threshold", "error_floor", "bound_band",
-            "sustain_s", "failure_penalty"});
+            "sustain_s", "hold_on_s", "failure_penalty"});
     if (const YAML::Node w = o["weights"]) {
       r.keys(w, "objective.weights",
              {"iae", "overshoot", "settling_time", "total_variation", "saturated_fraction",
@@ -157,6 +157,7 @@ TuningConfig load_tuning_config(const std::filesystem::path& path,
          {std::pair{"hold_window_s", &c.hold_window_s},
           std::pair{"limit_cycle_threshold", &c.limit_cycle_threshold},
           std::pair{"error_floor", &c.error_floor}, std::pair{"bound_band", &c.bound_band},
+          std::pair{"sustain_s", &c.sustain_s}, std::pair{"hold_on_s", &c.hold_on_s},
           std::pair{"failure_penalty", &c.failure_penalty}}) {
       if (const YAML::Node v = o[key]) {
         *target = r.number(v, key);

@@ -29,7 +29,7 @@ struct ObjectiveWeights {
   double iae = 1;
   double overshoot = 0;
   double settling_time = 0;
-  double total_variation = 0;
+  double total_variation = 0.02;  ///< per second: a valve chattering ±1 at 50 Hz costs 4
   double saturated_fraction = 0;
   double limit_cycle = 2;
 };
@@ -95,6 +95,9 @@ struct TuningConfig {
   /// Held-out runs hold on this long past their stop time before the
   /// limit-cycle window (a slow settling is not a sustained cycle).
   double sustain_s = 10;
+  /// Training runs hold on this long past their stop time, the hold window
+  /// at the end: an axis that starts to oscillate after the scenario loses.
+  double hold_on_s = 5;
   double failure_penalty = 1000;  ///< per scenario whose run fails or faults
   Randomisation randomisation;
   OptimiserSettings optimiser;
