@@ -1,7 +1,10 @@
 // Hardware in the loop, several processes: `telecosim vbus`, `telecosim ecu`
 // (lockstep) and `telecosim run` with telehandler_can.fmu as the plant,
 // against the same scenario run directly on telehandler_twin.fmu.
+#include <arpa/inet.h>
 #include <fcntl.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -68,6 +71,24 @@ class Process {
 void wait_for(const std::filesystem::path& p) {
   for (int i = 0; i < 200 && !std::filesystem::exists(p); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
+}
+
+/// Until a TCP listener accepts on 127.0.0.1:port (a connection is the proof
+/// that it listens; the server drops the probe like any client that leaves).
+void wait_for_listener(const std::string& port) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (std::chrono::steady_clock::now() < deadline) {
+    const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_port = htons(static_cast<std::uint16_t>(std::stoi(port)));
+    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    const bool up = ::connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0;
+    ::close(fd);
+    if (up) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  FAIL() << "nothing listens on 127.0.0.1:" << port;
 }
 
 std::string example(const std::string& file) {
@@ -337,7 +358,7 @@ TEST(HardwareInTheLoop, ThroughSocketcandTheRunIsTheSameAsThroughTheUnixBus) {
   Rig local;
   const std::string port = std::to_string(20000 + (::getpid() + 7919) % 20000);
   Rig remote({"--socketcand", port}, "-remote");
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the TCP listener
+  wait_for_listener(port);
   Process a({TELECOSIM_EXECUTABLE, "run", scenario(local.dir, "hil", "unix:" + local.bus, 4)});
   const std::string log = (remote.dir.path() / "hil.log").string();
   Process b({TELECOSIM_EXECUTABLE, "run",
@@ -367,7 +388,7 @@ TEST(Socketcand, PythonCanSeesTheCommandFramesAndItsFramesReachTheHost) {
   const std::string port = std::to_string(20000 + ::getpid() % 20000);
   Process vbus({TELECOSIM_EXECUTABLE, "vbus", bus, "--socketcand", port});
   wait_for(bus);
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the TCP listener
+  wait_for_listener(port);
   CanChannel host = CanChannel::connect_unix(bus);
   const std::string decoded = (dir.path() / "decoded.txt").string();
   const std::string log = (dir.path() / "peer.log").string();
@@ -380,7 +401,10 @@ TEST(Socketcand, PythonCanSeesTheCommandFramesAndItsFramesReachTheHost) {
   c.enable = true;
   std::vector<Command> sent;
   bool got_status = false;
-  for (int cycle = 0; cycle < 300 && !got_status; ++cycle) {
+  // Until python answers: its interpreter and python-can take seconds to
+  // start on a loaded machine, so the bound is generous (a minute).
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  for (int cycle = 0; !got_status && std::chrono::steady_clock::now() < deadline; ++cycle) {
     c.counter = static_cast<std::uint8_t>(cycle & 0x0F);
     for (const CanMessage& m : encode_command(c, {})) ASSERT_TRUE(host.write(m));
     sent.push_back(c);

@@ -192,12 +192,13 @@ TEST(Cli, TuneGivesTheSameGainsOnOneThreadTwoThreadsAndTwoMpiRanks) {
   const std::string one = tune("", "1", "one");
   EXPECT_THAT(one, HasSubstr("pid:\n  slew:"));
   EXPECT_EQ(tune("", "2", "two"), one);
-  // Open MPI refuses root unless told; CI runs as root on 2 cores. Open MPI
+  // Open MPI refuses root unless told; CI runs as root on 2 cores, shared
+  // with other tests: waiting ranks yield instead of spinning. Open MPI
   // leaks its own plugins' memory at exit: no leak check for its ranks
   // (every other run of the binary keeps it).
   EXPECT_EQ(tune("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
                  "ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0 mpirun -n 2 "
-                 "--oversubscribe",
+                 "--oversubscribe --mca mpi_yield_when_idle 1",
                  "1", "mpi"),
             one);
 }
