@@ -47,9 +47,9 @@ std::vector<VariantResult> evaluate_variants(Tuner& tuner,
       overrides.push_back(controller + ".gains_file=" + v.gains_file.string());
     VariantResult r{v.label, tuner.held_out(overrides), {}};
     const auto& axes = tuner.config().axes;
-    r.closed_valve_rms.assign(r.runs.size(), std::vector<std::vector<double>>(
-                                                 tuner.config().held_out_trials,
-                                                 std::vector<double>(axes.size(), 0.0)));
+    r.closed_valve_rms.assign(
+        r.runs.size(), std::vector<std::vector<double>>(tuner.config().held_out_trials,
+                                                        std::vector<double>(axes.size(), 0.0)));
     for (std::size_t a = 0; a < axes.size(); ++a) {
       std::vector<std::string> closed = overrides;
       closed.push_back(controller + ".enabled." + axes[a] + "=false");
@@ -125,11 +125,15 @@ std::string held_out_report(Tuner& tuner, const std::vector<VariantResult>& vari
     }
     row(cells);
   }
-  out += "\nPer axis: mean IAE / mean bound IAE; the largest RMS of q about its mean over the "
-         "final " + format("%g", c.hold_window_s) + " s of any trial, and in brackets the same "
-         "with that axis's valve closed; LC = a sustained limit cycle (RMS > " +
-         format("%g", c.limit_cycle_threshold) + " and > 1.5 x the closed-valve RMS of the "
-         "same trial).\n\n";
+  out +=
+      "\nPer axis: mean IAE / mean bound IAE; the largest RMS of q about its mean over the "
+      "final " +
+      format("%g", c.hold_window_s) +
+      " s of any trial, and in brackets the same "
+      "with that axis's valve closed; LC = a sustained limit cycle (RMS > " +
+      format("%g", c.limit_cycle_threshold) +
+      " and > 1.5 x the closed-valve RMS of the "
+      "same trial).\n\n";
   std::vector<std::string> axis_header{"scenario / axis"};
   for (const VariantResult& v : variants) {
     axis_header.push_back(v.label + " IAE/bound");

@@ -41,11 +41,9 @@ TEST(ComparisonTable, WithTrialsShowsTheConfidenceHalfWidthAndThePairedTest) {
   std::vector<ComparisonRow> rows(1);
   rows[0].title = "a";
   const std::vector<double> pid{2.0, 2.2, 1.8, 2.1}, fopid{1.0, 1.1, 0.9, 1.2};
-  rows[0].runs = {{.label = "pid", .iae = 2.025, .trial_iae = pid, .iae_summary = summarise(pid)},
-                  {.label = "fopid_p@tuned",
-                   .iae = 1.05,
-                   .trial_iae = fopid,
-                   .iae_summary = summarise(fopid)}};
+  rows[0].runs = {
+      {.label = "pid", .iae = 2.025, .trial_iae = pid, .iae_summary = summarise(pid)},
+      {.label = "fopid_p@tuned", .iae = 1.05, .trial_iae = fopid, .iae_summary = summarise(fopid)}};
   rows[0].test = wilcoxon_signed_rank(pid, fopid);
   const std::string t = format_table(
       rows, {Variant::parse("pid"), Variant{"fopid_p@tuned", "fopid_p", "tuned.yaml"}});

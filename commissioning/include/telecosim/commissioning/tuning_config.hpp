@@ -91,7 +91,7 @@ struct TuningConfig {
   double hold_window_s = 3;             ///< the final window in which a limit cycle is measured
   double limit_cycle_threshold = 1e-3;  ///< rad or m: RMS about the mean that counts as sustained
   double error_floor = 1e-3;            ///< rad or m, normalises an axis that holds still
-  double bound_band = 5e-3;       ///< rad or m: the full-command follower drives again beyond it
+  double bound_band = 5e-3;  ///< rad or m: the full-command follower drives again beyond it
   /// Held-out runs hold on this long past their stop time before the
   /// limit-cycle window (a slow settling is not a sustained cycle).
   double sustain_s = 10;
