@@ -1,6 +1,7 @@
 #include "telecosim/commissioning/tuning.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <numeric>
@@ -27,10 +28,12 @@ std::string number(double v) {
   return buffer;
 }
 
-std::string short_number(double v) {
+/// Shortest text that reads back as the same double (the gains file holds
+/// exactly the gains that were evaluated).
+std::string exact_number(double v) {
   char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.6g", v);
-  return buffer;
+  const auto end = std::to_chars(buffer, buffer + sizeof buffer, v).ptr;
+  return std::string(buffer, end);
 }
 
 /// The controller's settings a gains file can carry (`settings:` keys).
@@ -441,7 +444,7 @@ std::string Tuner::gains_yaml(const std::vector<double>& gains, const std::strin
       const std::string v = gain_variable(config_.algorithm, names[g], axis);
       const auto t = tuned.find(v);
       const double value = t != tuned.end() ? t->second : std::stod(controller_settings_.at(v));
-      out << (g ? ", " : "") << names[g] << ": " << short_number(value);
+      out << (g ? ", " : "") << names[g] << ": " << exact_number(value);
     }
     out << "}\n";
   }

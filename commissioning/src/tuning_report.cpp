@@ -80,9 +80,8 @@ std::string held_out_report(Tuner& tuner, const std::vector<VariantResult>& vari
     }
     out += line + (markdown ? " |\n" : "\n");
   };
-  const std::size_t trials = c.held_out_trials;
-  out += (markdown ? "" : std::string()) + "Held-out trials: " + std::to_string(trials) +
-         " (seed " + std::to_string(c.held_out_seed) + ", never seen by the optimiser).\n";
+  out += "Held-out trials: " + std::to_string(c.held_out_trials) + " (seed " +
+         std::to_string(c.held_out_seed) + ", never seen by the optimiser).\n";
   out +=
       "IAE summed over each scenario's metrics axes: mean ± 95 % CI; p = Wilcoxon signed-rank "
       "against " +

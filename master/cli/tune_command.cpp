@@ -9,6 +9,7 @@
 
 #include "telecosim/commissioning/tuning.hpp"
 #include "telecosim/master/cluster.hpp"
+#include "telecosim/master/yaml_reader.hpp"
 
 namespace telecosim::cli {
 namespace {
@@ -69,7 +70,8 @@ int tune_command(const TuneArguments& args) {
   // The tuning section: from the one config that has it, else defaults.
   std::optional<fs::path> with_section;
   for (const std::string& c : args.configs) {
-    if (read_text(c).find("\ntuning:") == std::string::npos) continue;
+    const YAML::Node root = master::load_yaml(c);
+    if (!root.IsMap() || !root["tuning"]) continue;
     if (with_section) {
       throw std::invalid_argument("both " + with_section->string() + " and " + c +
                                   " have a 'tuning' section; keep one");
