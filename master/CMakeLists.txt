@@ -34,9 +34,10 @@ if(TELECOSIM_WITH_MPI)
 endif()
 telecosim_warnings(telecosim_master)
 
-add_executable(telecosim cli/main.cpp cli/tune_command.cpp)
+add_executable(telecosim cli/main.cpp cli/tune_command.cpp cli/identify_command.cpp)
 target_link_libraries(telecosim PRIVATE telecosim::master telecosim::commissioning
                                         telecosim::virtual_ecu CLI11::CLI11)
 target_compile_definitions(telecosim
-                           PRIVATE TELECOSIM_PLANT_RESOURCES="${PROJECT_SOURCE_DIR}/plant/resources")
+                           PRIVATE TELECOSIM_PLANT_RESOURCES="${PROJECT_SOURCE_DIR}/plant/resources"
+                                   TELECOSIM_FMU_DIR="${TELECOSIM_FMU_DIR}")
 telecosim_warnings(telecosim)

@@ -16,6 +16,8 @@ packages=(
   libyaml-cpp-dev libcli11-dev libfmt-dev libspdlog-dev
   # master statistics (Boost.Math); trials over MPI ranks; tune: optimisers
   libboost-dev libopenmpi-dev openmpi-bin libpagmo-dev libnlopt-cxx-dev
+  # identify: non-linear least squares
+  libceres-dev
   # plant: maths, multibody, URDF (urdf_parser.h includes <tinyxml.h>)
   libeigen3-dev libsimbody-dev liburdfdom-dev liburdfdom-headers-dev libtinyxml-dev
   # examples: figures; hardware tests: an independent socketcand client

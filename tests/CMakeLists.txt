@@ -125,3 +125,9 @@ add_dependencies(hil_test telecosim)
 target_compile_definitions(hil_test PRIVATE TELECOSIM_EXECUTABLE="$<TARGET_FILE:telecosim>"
   TELECOSIM_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
   TELECOSIM_SOCKETCAND_PEER="${CMAKE_CURRENT_SOURCE_DIR}/hardware/socketcand_peer.py")
+
+telecosim_add_test(identification_test
+  SOURCES commissioning/identification_test.cpp
+  LINK_LIBRARIES telecosim::commissioning
+  FMUS telehandler_twin joint_controller reference)
+target_compile_definitions(identification_test PRIVATE TELECOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

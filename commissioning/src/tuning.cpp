@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "telecosim/commissioning/exact_number.hpp"
 #include "telecosim/master/metrics.hpp"
 #include "telecosim/master/system.hpp"
 
@@ -26,14 +27,6 @@ std::string number(double v) {
   char buffer[40];
   std::snprintf(buffer, sizeof buffer, "%.17g", v);
   return buffer;
-}
-
-/// Shortest text that reads back as the same double (the gains file holds
-/// exactly the gains that were evaluated).
-std::string exact_number(double v) {
-  char buffer[40];
-  const auto end = std::to_chars(buffer, buffer + sizeof buffer, v).ptr;
-  return std::string(buffer, end);
 }
 
 /// The controller's settings a gains file can carry (`settings:` keys).

@@ -24,6 +24,7 @@
 #include "telecosim/master/metrics.hpp"
 #include "telecosim/master/single_fmu.hpp"
 #include "telecosim/master/system.hpp"
+#include "identify_command.hpp"
 #include "tune_command.hpp"
 
 namespace {
@@ -308,6 +309,42 @@ int main(int argc, char** argv) {
   tune_cmd->add_option("--evaluate", tune_args.evaluate,
                        "only compare ALGORITHM[@GAINS_FILE],... on the held-out trials");
 
+  telecosim::cli::IdentifyArguments id_args;
+  id_args.base = TELECOSIM_PLANT_RESOURCES "/telehandler.yaml";
+  id_args.twin_fmu = TELECOSIM_FMU_DIR "/telehandler_twin.fmu";
+  auto* id_cmd = app.add_subcommand(
+      "identify", "identify the twin's parameters from machine logs (replayed open loop)");
+  id_cmd->add_option("logs", id_args.logs, "logs to fit (results CSVs or mapped machine CSVs)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  id_cmd->add_option("--held-out", id_args.held_out, "logs only to check the result on")
+      ->check(CLI::ExistingFile);
+  id_cmd->add_option("--params", id_args.params,
+                     "free parameters: AXIS.QUANTITY[=LOW:HIGH],*.QUANTITY,hydraulics.KEY "
+                     "(default: speed, stiffnesses, friction, backlash of the excited axes)");
+  id_cmd->add_option("--base", id_args.base, "prior twin parameter file (YAML)")
+      ->check(CLI::ExistingFile);
+  id_cmd->add_option("--twin", id_args.twin_fmu, "telehandler_twin.fmu")->check(CLI::ExistingPath);
+  id_cmd->add_option("--columns", id_args.columns, "column map of a foreign log (YAML)")
+      ->check(CLI::ExistingFile);
+  id_cmd->add_option("--excitation", id_args.excitations,
+                     "the scenario of each log (logs, then held-out): checks the log's length")
+      ->check(CLI::ExistingFile);
+  id_cmd->add_flag("--joint", id_args.joint, "one problem for all parameters (default: per axis)");
+  id_cmd->add_option("--jobs", id_args.jobs, "threads per process (default 0 = every core)");
+  id_cmd->add_option("--presearch", id_args.presearch, "samples of the bounds box (default 16)");
+  id_cmd->add_option("--starts", id_args.starts, "local fits from the best samples (default 2)");
+  id_cmd->add_option("--iterations", id_args.iterations, "Ceres iterations per fit (default 30)");
+  id_cmd->add_option("--max-relative-error", id_args.max_relative_error,
+                     "1-sigma relative error to call a parameter identified (default 0.05)");
+  id_cmd->add_option("--robust-scale", id_args.robust_scale,
+                     "Huber threshold on error / range (default 0: least squares)");
+  id_cmd->add_option("--seed", id_args.seed, "pre-search seed (default 1)");
+  id_cmd->add_option("--output-dir", id_args.output_dir,
+                     "report, replays (default results/identify)");
+  id_cmd->add_option("--parameters-out", id_args.parameters_out,
+                     "identified parameter file (default <output-dir>/twin_identified.yaml)");
+
   std::string fr_config, fr_parameter, fr_input, fr_output, fr_frequencies,
       fr_out = "results/bode.csv";
   double fr_settle_periods = 3, fr_periods = 4;
@@ -403,6 +440,10 @@ int main(int argc, char** argv) {
       for (int i = 0; i < argc; ++i)
         tune_args.command_line += (i ? " " : "") + std::string(argv[i]);
       return telecosim::cli::tune_command(tune_args);
+    }
+    if (*id_cmd) {
+      for (int i = 0; i < argc; ++i) id_args.command_line += (i ? " " : "") + std::string(argv[i]);
+      return telecosim::cli::identify_command(id_args);
     }
     if (*fr_cmd) {
       const auto algorithms = split(algorithms_text);

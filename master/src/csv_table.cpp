@@ -49,8 +49,9 @@ CsvTable read_csv(const std::filesystem::path& file) {
       char* end = nullptr;
       const double v = std::strtod(cell.c_str(), &end);
       if (cell.empty() || (*end != '\0' && *end != ' ')) {
-        throw std::runtime_error(file.string() + ":" + std::to_string(number) + ": '" + cell +
-                                 "' is not a number");
+        throw std::runtime_error(file.string() + ":" + std::to_string(number) + ": column '" +
+                                 (k < table.names.size() ? table.names[k] : std::to_string(k + 1)) +
+                                 "': '" + cell + "' is not a number");
       }
       if (k >= table.columns.size()) break;
       table.columns[k++].push_back(v);
@@ -59,6 +60,7 @@ CsvTable read_csv(const std::filesystem::path& file) {
       throw std::runtime_error(file.string() + ":" + std::to_string(number) + ": expected " +
                                std::to_string(table.columns.size()) + " values");
     }
+    table.lines.push_back(number);
   }
   if (table.names.empty()) throw std::runtime_error(file.string() + ": empty file");
   return table;

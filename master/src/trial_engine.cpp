@@ -80,29 +80,35 @@ TrialOutcome TrialEngine::run_one(const Trial& trial) {
   return outcome;
 }
 
-std::vector<TrialOutcome> TrialEngine::run(const std::vector<Trial>& trials) {
+std::vector<TrialOutcome> distribute(std::size_t count, int jobs,
+                                     const std::function<TrialOutcome(std::size_t)>& task) {
   const Cluster& cluster = Cluster::get();
-  // Round-robin over ranks; within a rank, threads take the next trial.
+  // Round-robin over ranks; within a rank, threads take the next task.
   std::vector<std::size_t> mine;
-  for (std::size_t i = static_cast<std::size_t>(cluster.rank()); i < trials.size();
+  for (std::size_t i = static_cast<std::size_t>(cluster.rank()); i < count;
        i += static_cast<std::size_t>(cluster.size())) {
     mine.push_back(i);
   }
-  std::vector<TrialOutcome> outcomes(trials.size());
+  std::vector<TrialOutcome> outcomes(count);
   std::atomic<std::size_t> next{0};
   auto work = [&] {
     for (std::size_t k = next++; k < mine.size(); k = next++) {
-      outcomes[mine[k]] = run_one(trials[mine[k]]);
+      try {
+        outcomes[mine[k]] = task(mine[k]);
+      } catch (const std::exception& e) {
+        outcomes[mine[k]] = TrialOutcome{false, e.what(), 0, {}};
+      }
     }
   };
-  const int threads = std::min<int>(jobs_, static_cast<int>(mine.size()));
+  if (jobs < 0) throw std::invalid_argument("--jobs must be >= 0 (0 = every core)");
+  if (jobs == 0) jobs = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int threads = std::min<int>(jobs, static_cast<int>(mine.size()));
   if (threads <= 1) {
     work();
   } else {
     std::vector<std::jthread> pool;
     for (int t = 0; t < threads; ++t) pool.emplace_back(work);
   }
-  trials_run_ += trials.size();
   if (cluster.size() == 1) return outcomes;
   std::string bytes;
   for (std::size_t i : mine) encode(bytes, i, outcomes[i]);
@@ -123,6 +129,13 @@ std::vector<TrialOutcome> TrialEngine::run(const std::vector<Trial>& trials) {
       for (double& v : o.values) v = take<double>(part, at);
     }
   }
+  return outcomes;
+}
+
+std::vector<TrialOutcome> TrialEngine::run(const std::vector<Trial>& trials) {
+  std::vector<TrialOutcome> outcomes =
+      distribute(trials.size(), jobs_, [&](std::size_t i) { return run_one(trials[i]); });
+  trials_run_ += trials.size();
   return outcomes;
 }
 

@@ -159,6 +159,42 @@ const std::vector<std::string> kActuatorKeys{"actuator",
                                              "cylinder_angle_at_zero_rad",
                                              "cylinder_motion_ratio"};
 
+// Unit suffix of each axis quantity with a unit: revolute, prismatic.
+struct QuantityUnit {
+  const char* quantity;
+  const char* revolute;
+  const char* prismatic;
+};
+constexpr QuantityUnit kQuantityUnits[]{
+    {"valve_flow", "m3_s", "m3_s"},
+    {"hydraulic_motor_displacement", "m3_rad", "m3_m"},
+    {"max_effort_rate", "Nm_s", "N_s"},
+    {"hydraulic_stiffness", "Nm_rad", "N_m"},
+    {"hydraulic_damping", "Nms_rad", "Ns_m"},
+    {"motor_inertia", "kgm2", "kg"},
+    {"motor_damping", "Nms_rad", "Ns_m"},
+    {"stiffness", "Nm_rad", "N_m"},
+    {"link_damping", "Nms_rad", "Ns_m"},
+    {"backlash_half_gap", "rad", "m"},
+    {"static_friction", "Nm", "N"},
+    {"coulomb_friction", "Nm", "N"},
+    {"viscous_friction", "Nms_rad", "Ns_m"},
+    {"stribeck_speed", "rad_s", "m_s"},
+    {"encoder_resolution", "rad", "m"},
+    {"encoder_multi_turn_range", "rad", "m"},
+};
+// Axis quantities without a unit suffix.
+constexpr const char* kPlainQuantities[]{"restitution", "stribeck_exponent",
+                                         "extension_friction_gain_per_m",
+                                         "load_friction_gain_per_kg"};
+
+std::string unit_suffix(const std::string& quantity, bool revolute) {
+  for (const QuantityUnit& q : kQuantityUnits) {
+    if (quantity == q.quantity) return revolute ? q.revolute : q.prismatic;
+  }
+  throw std::invalid_argument("no unit for '" + quantity + "'");
+}
+
 }  // namespace
 
 TwinParameters load_twin_parameters(
@@ -231,21 +267,22 @@ TwinParameters load_twin_parameters(
     }
     // Unit suffixes by quantity, for this axis kind.
     const bool rev = p.revolute;
+    auto suffix = [rev](const char* quantity) { return unit_suffix(quantity, rev); };
     const std::map<std::string, std::pair<double*, std::string>> reals{
-        {"max_effort_rate", {&p.max_effort_rate, rev ? "Nm_s" : "N_s"}},
-        {"hydraulic_stiffness", {&p.hydraulic_stiffness, rev ? "Nm_rad" : "N_m"}},
-        {"hydraulic_damping", {&p.hydraulic_damping, rev ? "Nms_rad" : "Ns_m"}},
-        {"motor_inertia", {&p.motor_inertia, rev ? "kgm2" : "kg"}},
-        {"motor_damping", {&p.motor_damping, rev ? "Nms_rad" : "Ns_m"}},
-        {"stiffness", {&p.stiffness, rev ? "Nm_rad" : "N_m"}},
-        {"link_damping", {&p.link_damping, rev ? "Nms_rad" : "Ns_m"}},
-        {"backlash_half_gap", {&p.backlash_half_gap, rev ? "rad" : "m"}},
-        {"static_friction", {&p.friction_law.static_effort, rev ? "Nm" : "N"}},
-        {"coulomb_friction", {&p.friction_law.coulomb_effort, rev ? "Nm" : "N"}},
-        {"viscous_friction", {&p.friction_law.viscous, rev ? "Nms_rad" : "Ns_m"}},
-        {"stribeck_speed", {&p.friction_law.stribeck_speed, rev ? "rad_s" : "m_s"}},
-        {"encoder_resolution", {&p.encoder.resolution, rev ? "rad" : "m"}},
-        {"encoder_multi_turn_range", {&p.encoder.multi_turn_range, rev ? "rad" : "m"}},
+        {"max_effort_rate", {&p.max_effort_rate, suffix("max_effort_rate")}},
+        {"hydraulic_stiffness", {&p.hydraulic_stiffness, suffix("hydraulic_stiffness")}},
+        {"hydraulic_damping", {&p.hydraulic_damping, suffix("hydraulic_damping")}},
+        {"motor_inertia", {&p.motor_inertia, suffix("motor_inertia")}},
+        {"motor_damping", {&p.motor_damping, suffix("motor_damping")}},
+        {"stiffness", {&p.stiffness, suffix("stiffness")}},
+        {"link_damping", {&p.link_damping, suffix("link_damping")}},
+        {"backlash_half_gap", {&p.backlash_half_gap, suffix("backlash_half_gap")}},
+        {"static_friction", {&p.friction_law.static_effort, suffix("static_friction")}},
+        {"coulomb_friction", {&p.friction_law.coulomb_effort, suffix("coulomb_friction")}},
+        {"viscous_friction", {&p.friction_law.viscous, suffix("viscous_friction")}},
+        {"stribeck_speed", {&p.friction_law.stribeck_speed, suffix("stribeck_speed")}},
+        {"encoder_resolution", {&p.encoder.resolution, suffix("encoder_resolution")}},
+        {"encoder_multi_turn_range", {&p.encoder.multi_turn_range, suffix("encoder_multi_turn_range")}},
     };
     std::map<std::string, double*> plain{
         {"restitution", &p.restitution},
@@ -304,6 +341,19 @@ TwinParameters load_twin_parameters(
     t.axes.push_back(p);
   }
   return t;
+}
+
+std::string twin_axis_key(const std::string& quantity, bool revolute) {
+  for (const QuantityUnit& q : kQuantityUnits) {
+    if (quantity == q.quantity) return quantity + "_" + (revolute ? q.revolute : q.prismatic);
+  }
+  for (const char* plain : kPlainQuantities) {
+    if (quantity == plain) return quantity;
+  }
+  std::string list;
+  for (const QuantityUnit& q : kQuantityUnits) list += std::string(list.empty() ? "" : ", ") + q.quantity;
+  for (const char* plain : kPlainQuantities) list += std::string(", ") + plain;
+  throw std::invalid_argument("unknown axis quantity '" + quantity + "' (valid: " + list + ")");
 }
 
 }  // namespace telecosim::plant

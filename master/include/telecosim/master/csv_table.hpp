@@ -12,6 +12,7 @@ struct CsvTable {
   std::vector<std::string> names;  ///< header names without " [unit]"
   std::vector<std::string> units;
   std::vector<std::vector<double>> columns;
+  std::vector<std::size_t> lines;  ///< the file's line number of each row (1-based)
 
   /// Index of a column by name (with or without its unit).
   /// @throws std::invalid_argument naming the column, with "did you mean".

@@ -41,6 +41,14 @@ struct TrialOutcome {
 using TrialReducer = std::function<std::vector<double>(
     std::size_t scenario, const Config& config, const CsvTable& table, const RunReport& report)>;
 
+/// The engine's distribution on its own, for work that is not a config run
+/// (identify's replays): task i runs on one of `jobs` threads of the rank
+/// i mod R; outcomes come back in task order on every rank. Collective under
+/// MPI: every rank must call it with the same count. A task that throws
+/// gives a failed outcome with the exception's message.
+[[nodiscard]] std::vector<TrialOutcome> distribute(
+    std::size_t count, int jobs, const std::function<TrialOutcome(std::size_t)>& task);
+
 class TrialEngine {
  public:
   /// `jobs` threads per process (0 = every core). Scenario configs are run

@@ -104,4 +104,11 @@ struct TwinParameters {
     const std::filesystem::path& file,
     const std::function<bool(const std::string& joint)>& joint_is_revolute);
 
+/// The key of an axis quantity in the parameter file: the quantity with the
+/// unit suffix of the axis kind ("static_friction" -> "static_friction_Nm"
+/// on a revolute axis, "static_friction_N" on a prismatic one), or the
+/// quantity itself when it has no unit ("restitution").
+/// @throws std::invalid_argument for an unknown quantity, listing the valid ones.
+[[nodiscard]] std::string twin_axis_key(const std::string& quantity, bool revolute);
+
 }  // namespace telecosim::plant
