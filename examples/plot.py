@@ -8,6 +8,9 @@ python3-matplotlib).
       closed-loop gain and phase per algorithm (from `telecosim freqresp`)
   plot.py convergence CONVERGENCE.csv [...] --out conv.png
       objective per evaluation and best so far (from `telecosim tune`)
+  plot.py identification REPLAY.csv --out fit.png
+      logged vs replayed positions, prior and identified twin, and their
+      errors (from `telecosim identify`)
 
 Run files are named <scenario>_<algorithm>.csv by `telecosim compare`; the
 algorithm is taken from the name.
@@ -121,9 +124,31 @@ def convergence(args):
     save(fig, args, "Tuning convergence")
 
 
+def identification(args):
+    run = read(args.runs[0])
+    axes = [n.split(".", 1)[1] for n in run if n.startswith("logged.")]
+    fig, grid = plt.subplots(2, len(axes), figsize=(7 * len(axes), 6), sharex=True, squeeze=False)
+    t = run["time"]
+    for i, axis in enumerate(axes):
+        logged = run["logged." + axis]
+        top, bottom = grid[0][i], grid[1][i]
+        top.plot(t, logged, "k", lw=2, label="logged")
+        for name, style in (("prior", "--"), ("identified", "-")):
+            q = run[f"{name}.{axis}"]
+            top.plot(t, q, style, lw=1, label=f"{name} twin")
+            bottom.plot(t, [a - b for a, b in zip(q, logged)], style, lw=1, label=f"{name} twin")
+        top.set_ylabel(f"{axis} position")
+        bottom.set_ylabel(f"{axis}: replayed − logged")
+        bottom.set_xlabel("time [s]")
+        for ax in (top, bottom):
+            ax.grid(alpha=0.3)
+            ax.legend()
+    save(fig, args, "Identification: logged vs replayed, " + label(args.runs[0]))
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("kind", choices=["response", "bode", "convergence"])
+    parser.add_argument("kind", choices=["response", "bode", "convergence", "identification"])
     parser.add_argument("runs", nargs="+")
     parser.add_argument("--axes", default="luff")
     parser.add_argument("--out", required=True)
@@ -133,7 +158,8 @@ def main():
     for p in args.runs:
         if not os.path.exists(p):
             sys.exit(f"{p}: no such file")
-    {"response": response, "bode": bode, "convergence": convergence}[args.kind](args)
+    {"response": response, "bode": bode, "convergence": convergence,
+     "identification": identification}[args.kind](args)
 
 
 if __name__ == "__main__":

@@ -412,9 +412,10 @@ IdentificationResult Identifier::run() {
       say(g.name + ": no log excites it; its parameters keep their priors");
       continue;
     }
-    // Fit, check identifiability, drop the undetermined, refit.
+    // Fit every free parameter; judge each against that best fit; refit the
+    // determined ones once with the others back at their priors.
     std::vector<std::size_t> free = g.free;
-    while (!free.empty()) {
+    for (int pass = 0; pass < 2 && !free.empty(); ++pass) {
       g.free = free;
       const std::size_t p = free.size();
       std::vector<double> lower(p), upper(p), start(p);
@@ -495,7 +496,16 @@ IdentificationResult Identifier::run() {
         rho = std::clamp(rho, 0.0, 0.999);
       }
       const double n_eff = std::max(n * (1 - rho) / (1 + rho), static_cast<double>(p) + 1);
-      const double s2 = e.squaredNorm() / (n - static_cast<double>(p)) * (n / n_eff);
+      // Model adequacy: the residual's mean square against its white part
+      // (half the mean squared difference of neighbours: quantisation and
+      // sensor noise). A fit that leaves structure R times the noise (a
+      // model error or a local minimum) has its errors inflated by sqrt(R).
+      double white = 0;
+      for (Eigen::Index k = 1; k < e.size(); ++k) white += std::pow(e(k) - e(k - 1), 2);
+      white /= 2 * std::max(n - 1, 1.0);
+      const double adequacy = std::max(e.squaredNorm() / n / std::max(white, 1e-300), 1.0);
+      const double s2 =
+          e.squaredNorm() / (n - static_cast<double>(p)) * (n / n_eff) * adequacy;
       const Eigen::MatrixXd JtJ = J.transpose() * J;
       const Eigen::JacobiSVD<Eigen::MatrixXd> svd(JtJ, Eigen::ComputeFullU | Eigen::ComputeFullV);
       const Eigen::VectorXd sv = svd.singularValues();
@@ -513,6 +523,10 @@ IdentificationResult Identifier::run() {
         cov += svd.matrixV().col(i) * inv(i) * svd.matrixV().col(i).transpose();
       }
       cov *= s2;
+      if (pass == 1) {
+        for (std::size_t i = 0; i < p; ++i) result.parameters[free[i]].fitted = values[free[i]];
+        break;  // the refit's values; the judgement stands
+      }
       std::vector<std::size_t> undetermined;
       for (std::size_t i = 0; i < p; ++i) {
         ParameterEstimate& est = result.parameters[free[i]];
@@ -557,17 +571,16 @@ IdentificationResult Identifier::run() {
         }
         if (!est.identified) undetermined.push_back(free[i]);
       }
+      say(g.name + ": residual " + exact_number(std::sqrt(adequacy)) +
+          " x its white part; lag-1 correlation " + exact_number(rho));
       if (undetermined.empty()) break;
-      // The least determined goes back to its prior; the rest are refitted.
-      const auto worst = *std::max_element(
-          undetermined.begin(), undetermined.end(), [&](std::size_t a, std::size_t b) {
-            return result.parameters[a].relative_error < result.parameters[b].relative_error;
-          });
-      values[worst] = parameters_[worst].prior;
-      say(g.name + ": " + parameters_[worst].name + " is not determined by the logs (" +
-          result.parameters[worst].note + "); it keeps its prior");
-      free.erase(std::find(free.begin(), free.end(), worst));
-      for (std::size_t i : free) result.parameters[i].identified = false;
+      // The undetermined go back to their priors; the rest are refitted.
+      for (std::size_t i : undetermined) {
+        values[i] = parameters_[i].prior;
+        say(g.name + ": " + parameters_[i].name + " is not determined by the logs (" +
+            result.parameters[i].note + "); it keeps its prior");
+        free.erase(std::find(free.begin(), free.end(), i));
+      }
     }
     for (std::size_t i : g.free) result.parameters[i].value = values[i];
     say(g.name + ": done");

@@ -95,6 +95,7 @@ int identify_command(const IdentifyArguments& args) {
   if (args.iterations) options.max_iterations = *args.iterations;
   if (args.max_relative_error) options.max_relative_error = *args.max_relative_error;
   if (args.robust_scale) options.robust_scale = *args.robust_scale;
+  if (args.step) options.step = *args.step;
   if (args.seed) options.seed = *args.seed;
   if (cluster.root()) {
     options.progress = [](const std::string& line) {

@@ -23,6 +23,7 @@ struct IdentifyArguments {
   std::optional<int> iterations;
   std::optional<double> max_relative_error;
   std::optional<double> robust_scale;
+  std::optional<double> step;
   std::optional<unsigned> seed;
   std::string output_dir = "results/identify";
   std::string parameters_out;  ///< default <output_dir>/twin_identified.yaml

@@ -339,6 +339,8 @@ int main(int argc, char** argv) {
                      "1-sigma relative error to call a parameter identified (default 0.05)");
   id_cmd->add_option("--robust-scale", id_args.robust_scale,
                      "Huber threshold on error / range (default 0: least squares)");
+  id_cmd->add_option("--step", id_args.step,
+                     "finite-difference step in ln(parameter) (default 0.03)");
   id_cmd->add_option("--seed", id_args.seed, "pre-search seed (default 1)");
   id_cmd->add_option("--output-dir", id_args.output_dir,
                      "report, replays (default results/identify)");

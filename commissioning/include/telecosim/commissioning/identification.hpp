@@ -60,7 +60,7 @@ struct IdentificationOptions {
   int presearch = 16;         ///< seeded samples of the box (with the prior) before the local fits
   int starts = 2;             ///< local fits from the best samples
   int max_iterations = 30;    ///< Ceres iterations per local fit
-  double step = 3e-3;         ///< finite-difference step in ln(parameter)
+  double step = 3e-2;         ///< finite-difference step in ln(parameter): a secant over friction's kinks
   double max_relative_error = 0.05;  ///< 1-sigma relative standard error to call a parameter identified
   double robust_scale = 0;    ///< Huber threshold on error / range; 0 = plain least squares
   std::uint64_t seed = 1;
