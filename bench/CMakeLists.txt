@@ -38,3 +38,11 @@ telecosim_warnings(trial_bench)
 add_dependencies(trial_bench telehandler_twin_fmu joint_controller_fmu reference_fmu)
 target_compile_definitions(trial_bench PRIVATE
   TELECOSIM_STEP_RESPONSE="${PROJECT_SOURCE_DIR}/examples/step_response.yaml")
+
+add_executable(identify_bench identify_bench.cpp)
+target_link_libraries(identify_bench PRIVATE telecosim::commissioning)
+telecosim_warnings(identify_bench)
+add_dependencies(identify_bench telehandler_twin_fmu)
+get_target_property(twin_fmu_file telehandler_twin_fmu FMU_FILE)
+target_compile_definitions(identify_bench PRIVATE TELECOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                  TELECOSIM_TELEHANDLER_TWIN_FMU="${twin_fmu_file}")

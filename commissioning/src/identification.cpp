@@ -29,9 +29,10 @@ namespace {
 // Joint outputs of the twin per axis (the three telescope stages sum to the
 // extension), in the order of the FMU's joint.* table.
 constexpr std::array<const char*, 9> kJoints{
-    "base_to_cylinder_joint",       "cylinder_to_arm1_joint",          "arm_link1_to_arm2_joint",
-    "arm_link2_to_arm3_joint",      "arm_link3_to_arm4_joint",         "arm_link4_to_armFork_joint",
-    "basket_link_to_armFork_joint", "basket_crane_link_to_basket_link",
+    "base_to_cylinder_joint",         "cylinder_to_arm1_joint",
+    "arm_link1_to_arm2_joint",        "arm_link2_to_arm3_joint",
+    "arm_link3_to_arm4_joint",        "arm_link4_to_armFork_joint",
+    "basket_link_to_armFork_joint",   "basket_crane_link_to_basket_link",
     "winch_link_to_basket_crane_link"};
 constexpr std::array<std::size_t, 9> kJointAxis{0, 1, 2, 2, 2, 3, 4, 5, 6};
 
@@ -58,8 +59,8 @@ std::size_t rows_at_rest(const MachineLog& log) {
   for (; n < log.rows(); ++n) {
     bool moved = changes(log.payload_mass_kg, n);
     for (std::size_t a = 0; a < kAxisCount; ++a) {
-      moved = moved || (!log.cmd[a].empty() && log.cmd[a][n - 1] != 0.0) ||
-              changes(log.tau_ext[a], n);
+      moved =
+          moved || (!log.cmd[a].empty() && log.cmd[a][n - 1] != 0.0) || changes(log.tau_ext[a], n);
     }
     if (moved) break;
   }
@@ -96,7 +97,8 @@ Replay replay_log(const std::shared_ptr<const fmu_import::Fmu>& twin, const Mach
     cmd[a] = vr_of(*twin, "cmd." + axis);
     tau[a] = vr_of(*twin, "tau_ext." + axis);
     q[a] = vr_of(*twin, "q." + axis);
-    if (!log.q[a].empty()) instance.set_real(vr_of(*twin, "initial." + axis), initial_position(log, a, rest));
+    if (!log.q[a].empty())
+      instance.set_real(vr_of(*twin, "initial." + axis), initial_position(log, a, rest));
   }
   std::array<fmi2ValueReference, 9> joints{};
   for (std::size_t j = 0; j < joints.size(); ++j) {
@@ -185,9 +187,9 @@ double nrmse(const MachineLog& log, std::size_t axis, const std::vector<double>&
 // ---------------------------------------------------------------------------
 
 struct Identifier::Group {
-  std::string name;                  ///< "luff", "hydraulics", "all"
-  std::vector<std::size_t> free;     ///< indices into parameters_
-  std::vector<std::size_t> logs;     ///< fitting logs that excite the group's axes
+  std::string name;                            ///< "luff", "hydraulics", "all"
+  std::vector<std::size_t> free;               ///< indices into parameters_
+  std::vector<std::size_t> logs;               ///< fitting logs that excite the group's axes
   std::vector<std::vector<std::size_t>> axes;  ///< per group log: the axes compared
   std::vector<double>* values = nullptr;       ///< every parameter's current value
   std::size_t residual_count = 0;
@@ -274,8 +276,8 @@ Identifier::Identifier(TwinParameterFile base, std::vector<FreeParameter> parame
         "--max-relative-error > 0 are required");
   }
   twin_ = fmu_import::Fmu::load(options_.twin_fmu);
-  scratch_ = std::filesystem::temp_directory_path() /
-             ("telecosim-identify-" + std::to_string(::getpid()));
+  scratch_ =
+      std::filesystem::temp_directory_path() / ("telecosim-identify-" + std::to_string(::getpid()));
   std::filesystem::create_directories(scratch_);
 }
 
@@ -472,10 +474,12 @@ IdentificationResult Identifier::run() {
         }
       }
       if (best.empty()) {
-        throw std::runtime_error(g.name + ": the twin failed on every starting point: " +
-                                 (r[0] ? std::string("no finite cost") : "check the parameter bounds"));
+        throw std::runtime_error(
+            g.name + ": the twin failed on every starting point: " +
+            (r[0] ? std::string("no finite cost") : "check the parameter bounds"));
       }
-      for (std::size_t i = 0; i < p; ++i) values[free[i]] = parameters_[free[i]].prior * std::exp(best[i]);
+      for (std::size_t i = 0; i < p; ++i)
+        values[free[i]] = parameters_[free[i]].prior * std::exp(best[i]);
 
       // Jacobian at the optimum: covariance s^2 (J^T J)^-1, s^2 from the
       // residuals with their lag-1 autocorrelation (model error is not white).
@@ -504,8 +508,7 @@ IdentificationResult Identifier::run() {
       for (Eigen::Index k = 1; k < e.size(); ++k) white += std::pow(e(k) - e(k - 1), 2);
       white /= 2 * std::max(n - 1, 1.0);
       const double adequacy = std::max(e.squaredNorm() / n / std::max(white, 1e-300), 1.0);
-      const double s2 =
-          e.squaredNorm() / (n - static_cast<double>(p)) * (n / n_eff) * adequacy;
+      const double s2 = e.squaredNorm() / (n - static_cast<double>(p)) * (n / n_eff) * adequacy;
       const Eigen::MatrixXd JtJ = J.transpose() * J;
       const Eigen::JacobiSVD<Eigen::MatrixXd> svd(JtJ, Eigen::ComputeFullU | Eigen::ComputeFullV);
       const Eigen::VectorXd sv = svd.singularValues();
@@ -513,7 +516,8 @@ IdentificationResult Identifier::run() {
       for (Eigen::Index i = 0; i < sv.size(); ++i) {
         inv(i) = sv(i) > 1e-14 * std::max(sv(0), 1e-300) ? 1 / sv(i) : INFINITY;
       }
-      Eigen::MatrixXd cov = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(p), static_cast<Eigen::Index>(p));
+      Eigen::MatrixXd cov =
+          Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(p), static_cast<Eigen::Index>(p));
       bool singular = false;
       for (Eigen::Index i = 0; i < sv.size(); ++i) {
         if (!std::isfinite(inv(i))) {
@@ -616,17 +620,16 @@ IdentificationResult Identifier::run() {
     const auto& before = outcomes[2 * l];
     const auto& after = outcomes[2 * l + 1];
     if (!before.ok || !after.ok) {
-      throw std::runtime_error(all[l].first->file.string() + ": replay failed: " +
-                               (before.ok ? after.error : before.error));
+      throw std::runtime_error(all[l].first->file.string() +
+                               ": replay failed: " + (before.ok ? after.error : before.error));
     }
     for (std::size_t k = 0; k < axes.size(); ++k) {
-      result.fits.push_back({all[l].first->file, axes[k], all[l].second, before.values[k],
-                             after.values[k]});
+      result.fits.push_back(
+          {all[l].first->file, axes[k], all[l].second, before.values[k], after.values[k]});
     }
   }
   result.replays = replays_;
-  result.wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;
 }
 

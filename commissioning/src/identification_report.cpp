@@ -24,17 +24,19 @@ std::string general(double v) {
 }  // namespace
 
 std::string identification_report(const Identifier& identifier, const IdentificationResult& result,
-                                   const std::string& command) {
+                                  const std::string& command) {
   std::ostringstream out;
   out << "# Twin identification\n\n";
   out << "`" << command << "`\n\n";
-  out << "Prior twin: `" << identifier.base().file().string() << "`. " << identifier.fitting().size()
-      << " fitting log(s), " << identifier.held_out().size() << " held-out log(s); "
-      << result.replays << " replays in " << fixed(result.wall_s, 1) << " s.\n\n";
+  out << "Prior twin: `" << identifier.base().file().string() << "`. "
+      << identifier.fitting().size() << " fitting log(s), " << identifier.held_out().size()
+      << " held-out log(s); " << result.replays << " replays in " << fixed(result.wall_s, 1)
+      << " s.\n\n";
 
   out << "## Fit: NRMSE of the replayed positions\n\n";
   out << "RMS of (replayed − logged) over the logged range, per log and excited axis.\n\n";
-  out << "| log | axis | set | prior twin | identified twin | improvement |\n|---|---|---|---:|---:|---:|\n";
+  out << "| log | axis | set | prior twin | identified twin | improvement "
+         "|\n|---|---|---|---:|---:|---:|\n";
   for (const AxisFit& f : result.fits) {
     out << "| " << f.log.filename().string() << " | " << controller::kAxes[f.axis].name << " | "
         << (f.held_out ? "held out" : "fitting") << " | " << general(f.nrmse_before) << " | "

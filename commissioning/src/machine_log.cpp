@@ -60,9 +60,10 @@ class LogReader {
     } else {
       for (std::size_t c = 0; c < table_.names.size(); ++c) {
         const std::string& n = table_.names[c];
-        const bool match = n == name || (n.size() > name.size() &&
-                                         n.compare(n.size() - name.size(), name.size(), name) == 0 &&
-                                         n[n.size() - name.size() - 1] == '.');
+        const bool match =
+            n == name ||
+            (n.size() > name.size() && n.compare(n.size() - name.size(), name.size(), name) == 0 &&
+             n[n.size() - name.size() - 1] == '.');
         if (!match) continue;
         if (column) {
           fail("columns '" + table_.names[*column] + "' and '" + n + "' both match " + name +
@@ -145,15 +146,17 @@ MachineLog read_machine_log(const std::filesystem::path& file, const ColumnMap& 
   log.file = file;
   auto time = reader.variable("time");
   if (!time) reader.fail("no time column");
-  if (reader.rows() < 2) reader.fail("needs at least two rows, has " + std::to_string(reader.rows()));
+  if (reader.rows() < 2)
+    reader.fail("needs at least two rows, has " + std::to_string(reader.rows()));
   log.time_s = std::move(*time);
   log.lines = reader.lines();
   log.step_s = log.time_s[1] - log.time_s[0];
   for (std::size_t k = 1; k < log.rows(); ++k) {
     const double dt = log.time_s[k] - log.time_s[k - 1];
     if (!(dt > 0)) {
-      reader.fail_at(k, "time " + std::to_string(log.time_s[k]) + " s does not increase (previous " +
-                            std::to_string(log.time_s[k - 1]) + " s)");
+      reader.fail_at(k, "time " + std::to_string(log.time_s[k]) +
+                            " s does not increase (previous " + std::to_string(log.time_s[k - 1]) +
+                            " s)");
     }
     if (std::abs(dt - log.step_s) > 1e-6 * log.step_s + 1e-12 * std::abs(log.time_s[k])) {
       reader.fail_at(k, "time step " + std::to_string(dt) + " s differs from the first, " +

@@ -91,7 +91,8 @@ std::vector<FreeParameter> TwinParameterFile::parse_spec(const std::string& spec
       if (colon == std::string::npos) {
         throw std::invalid_argument("--params '" + item + "': bounds are LOWER:UPPER");
       }
-      bounds = {bound(trim(range.substr(0, colon)), item), bound(trim(range.substr(colon + 1)), item)};
+      bounds = {bound(trim(range.substr(0, colon)), item),
+                bound(trim(range.substr(colon + 1)), item)};
     }
     const std::size_t dot = name.find('.');
     if (dot == std::string::npos) {
@@ -122,8 +123,7 @@ std::vector<FreeParameter> TwinParameterFile::parse_spec(const std::string& spec
         } catch (const std::invalid_argument& e) {
           throw std::invalid_argument("--params '" + item + "': " + e.what());
         }
-        candidates.push_back(
-            {std::string(kAxes[a].name) + "." + quantity, a, key, 0, 0, 0});
+        candidates.push_back({std::string(kAxes[a].name) + "." + quantity, a, key, 0, 0, 0});
       }
     }
     bool any = false;

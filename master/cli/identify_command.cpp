@@ -50,11 +50,12 @@ int identify_command(const IdentifyArguments& args) {
   const master::Cluster& cluster = master::Cluster::get();
   const std::size_t logs = args.logs.size() + args.held_out.size();
   if (!args.excitations.empty() && args.excitations.size() != logs) {
-    throw std::invalid_argument("--excitation: give one scenario per log (" +
-                                std::to_string(logs) + " logs, " +
-                                std::to_string(args.excitations.size()) + " scenarios)");
+    throw std::invalid_argument("--excitation: give one scenario per log (" + std::to_string(logs) +
+                                " logs, " + std::to_string(args.excitations.size()) +
+                                " scenarios)");
   }
-  const cm::ColumnMap map = args.columns.empty() ? cm::ColumnMap{} : cm::load_column_map(args.columns);
+  const cm::ColumnMap map =
+      args.columns.empty() ? cm::ColumnMap{} : cm::load_column_map(args.columns);
   auto read = [&](const std::string& file, std::size_t index) {
     std::optional<double> duration;
     if (!args.excitations.empty()) {
@@ -110,8 +111,8 @@ int identify_command(const IdentifyArguments& args) {
 
   const fs::path dir = args.output_dir;
   fs::create_directories(dir);
-  const fs::path out = args.parameters_out.empty() ? dir / "twin_identified.yaml"
-                                                   : fs::path(args.parameters_out);
+  const fs::path out =
+      args.parameters_out.empty() ? dir / "twin_identified.yaml" : fs::path(args.parameters_out);
   if (out.has_parent_path()) fs::create_directories(out.parent_path());
   {
     std::ofstream f(out);

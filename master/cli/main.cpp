@@ -11,6 +11,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "identify_command.hpp"
 #include "telecosim/fmu_import/instance.hpp"
 #include "telecosim/hardware/can_channel.hpp"
 #include "telecosim/hardware/virtual_bus.hpp"
@@ -24,7 +25,6 @@
 #include "telecosim/master/metrics.hpp"
 #include "telecosim/master/single_fmu.hpp"
 #include "telecosim/master/system.hpp"
-#include "identify_command.hpp"
 #include "tune_command.hpp"
 
 namespace {
@@ -327,8 +327,9 @@ int main(int argc, char** argv) {
   id_cmd->add_option("--twin", id_args.twin_fmu, "telehandler_twin.fmu")->check(CLI::ExistingPath);
   id_cmd->add_option("--columns", id_args.columns, "column map of a foreign log (YAML)")
       ->check(CLI::ExistingFile);
-  id_cmd->add_option("--excitation", id_args.excitations,
-                     "the scenario of each log (logs, then held-out): checks the log's length")
+  id_cmd
+      ->add_option("--excitation", id_args.excitations,
+                   "the scenario of each log (logs, then held-out): checks the log's length")
       ->check(CLI::ExistingFile);
   id_cmd->add_flag("--joint", id_args.joint, "one problem for all parameters (default: per axis)");
   id_cmd->add_option("--jobs", id_args.jobs, "threads per process (default 0 = every core)");

@@ -166,22 +166,14 @@ struct QuantityUnit {
   const char* prismatic;
 };
 constexpr QuantityUnit kQuantityUnits[]{
-    {"valve_flow", "m3_s", "m3_s"},
-    {"hydraulic_motor_displacement", "m3_rad", "m3_m"},
-    {"max_effort_rate", "Nm_s", "N_s"},
-    {"hydraulic_stiffness", "Nm_rad", "N_m"},
-    {"hydraulic_damping", "Nms_rad", "Ns_m"},
-    {"motor_inertia", "kgm2", "kg"},
-    {"motor_damping", "Nms_rad", "Ns_m"},
-    {"stiffness", "Nm_rad", "N_m"},
-    {"link_damping", "Nms_rad", "Ns_m"},
-    {"backlash_half_gap", "rad", "m"},
-    {"static_friction", "Nm", "N"},
-    {"coulomb_friction", "Nm", "N"},
-    {"viscous_friction", "Nms_rad", "Ns_m"},
-    {"stribeck_speed", "rad_s", "m_s"},
-    {"encoder_resolution", "rad", "m"},
-    {"encoder_multi_turn_range", "rad", "m"},
+    {"valve_flow", "m3_s", "m3_s"},           {"hydraulic_motor_displacement", "m3_rad", "m3_m"},
+    {"max_effort_rate", "Nm_s", "N_s"},       {"hydraulic_stiffness", "Nm_rad", "N_m"},
+    {"hydraulic_damping", "Nms_rad", "Ns_m"}, {"motor_inertia", "kgm2", "kg"},
+    {"motor_damping", "Nms_rad", "Ns_m"},     {"stiffness", "Nm_rad", "N_m"},
+    {"link_damping", "Nms_rad", "Ns_m"},      {"backlash_half_gap", "rad", "m"},
+    {"static_friction", "Nm", "N"},           {"coulomb_friction", "Nm", "N"},
+    {"viscous_friction", "Nms_rad", "Ns_m"},  {"stribeck_speed", "rad_s", "m_s"},
+    {"encoder_resolution", "rad", "m"},       {"encoder_multi_turn_range", "rad", "m"},
 };
 // Axis quantities without a unit suffix.
 constexpr const char* kPlainQuantities[]{"restitution", "stribeck_exponent",
@@ -282,7 +274,8 @@ TwinParameters load_twin_parameters(
         {"viscous_friction", {&p.friction_law.viscous, suffix("viscous_friction")}},
         {"stribeck_speed", {&p.friction_law.stribeck_speed, suffix("stribeck_speed")}},
         {"encoder_resolution", {&p.encoder.resolution, suffix("encoder_resolution")}},
-        {"encoder_multi_turn_range", {&p.encoder.multi_turn_range, suffix("encoder_multi_turn_range")}},
+        {"encoder_multi_turn_range",
+         {&p.encoder.multi_turn_range, suffix("encoder_multi_turn_range")}},
     };
     std::map<std::string, double*> plain{
         {"restitution", &p.restitution},
@@ -351,7 +344,8 @@ std::string twin_axis_key(const std::string& quantity, bool revolute) {
     if (quantity == plain) return quantity;
   }
   std::string list;
-  for (const QuantityUnit& q : kQuantityUnits) list += std::string(list.empty() ? "" : ", ") + q.quantity;
+  for (const QuantityUnit& q : kQuantityUnits)
+    list += std::string(list.empty() ? "" : ", ") + q.quantity;
   for (const char* plain : kPlainQuantities) list += std::string(", ") + plain;
   throw std::invalid_argument("unknown axis quantity '" + quantity + "' (valid: " + list + ")");
 }

@@ -3,13 +3,13 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <random>
-#include <sstream>
 #include <regex>
-#include <unistd.h>
+#include <sstream>
 
 #include "telecosim/master/config.hpp"
 #include "telecosim/master/csv_table.hpp"
@@ -27,8 +27,8 @@ const fs::path kSource = TELECOSIM_SOURCE_DIR;
 const fs::path kBase = kSource / "plant/resources/telehandler.yaml";
 
 fs::path scratch() {
-  const fs::path d = fs::temp_directory_path() /
-                     ("telecosim-identification-test-" + std::to_string(::getpid()));
+  const fs::path d =
+      fs::temp_directory_path() / ("telecosim-identification-test-" + std::to_string(::getpid()));
   fs::create_directories(d);
   return d;
 }
@@ -45,7 +45,8 @@ fs::path make_log(const std::string& scenario, const fs::path& out,
     if (c.name == "ctrl") c.fmu = TELECOSIM_JOINT_CONTROLLER_FMU;
     if (c.name == "plant") c.fmu = TELECOSIM_TELEHANDLER_TWIN_FMU;
   }
-  if (parameter_file) ms::apply_override(config, "plant.parameter_file=" + parameter_file->string());
+  if (parameter_file)
+    ms::apply_override(config, "plant.parameter_file=" + parameter_file->string());
   if (stop_time_s) config.stop_time = ms::from_seconds(*stop_time_s);
   for (const std::string& o : overrides) ms::apply_override(config, o);
   config.record.file = out;
@@ -77,9 +78,7 @@ TEST(Replay, ReproducesTheTwinsOwnLogExactly) {
   }
 }
 
-void write_text(const fs::path& file, const std::string& text) {
-  std::ofstream(file) << text;
-}
+void write_text(const fs::path& file, const std::string& text) { std::ofstream(file) << text; }
 
 /// The error of reading `csv` as a log (empty if it reads).
 std::string log_error(const std::string& csv, const cm::ColumnMap& map = {},
@@ -115,9 +114,8 @@ TEST(MachineLog, BadLogsNameFileLineAndColumn) {
                                  "excitation (12.000000 s)"));
   EXPECT_THAT(log_error("time [s],plant.q.luff [deg],ctrl.cmd.luff\n0,17,0\n0.01,17,0\n"),
               testing::HasSubstr("column 'plant.q.luff' is in deg, the twin's q.luff is in rad"));
-  EXPECT_THAT(
-      log_error("time,a.q.luff,b.q.luff,ctrl.cmd.luff\n0,0.3,0.3,0\n0.01,0.3,0.3,0\n"),
-      testing::HasSubstr("columns 'a.q.luff' and 'b.q.luff' both match q.luff"));
+  EXPECT_THAT(log_error("time,a.q.luff,b.q.luff,ctrl.cmd.luff\n0,0.3,0.3,0\n0.01,0.3,0.3,0\n"),
+              testing::HasSubstr("columns 'a.q.luff' and 'b.q.luff' both match q.luff"));
   EXPECT_THAT(log_error("time,plant.q.luff,ctrl.cmd.luff\n0,0.3\n"),
               testing::HasSubstr("bad.csv:2: expected 3 values"));
 }
@@ -147,8 +145,9 @@ TEST(MachineLog, AColumnMapConvertsAForeignLog) {
 
 TEST(TwinParameterFile, FreesNamedParametersAndRewritesOnlyTheirValues) {
   const cm::TwinParameterFile file(kBase);
-  const auto p = file.parse_spec("luff.valve_flow, *.backlash_half_gap=0.001:0.01, "
-                                 "extension.coulomb_friction, hydraulics.power_limit_W");
+  const auto p = file.parse_spec(
+      "luff.valve_flow, *.backlash_half_gap=0.001:0.01, "
+      "extension.coulomb_friction, hydraulics.power_limit_W");
   ASSERT_EQ(p.size(), 5u);  // slew and basket have a backlash
   EXPECT_EQ(p[0].key, "valve_flow_m3_s");
   EXPECT_DOUBLE_EQ(p[0].prior, 3.0e-3);
@@ -220,9 +219,8 @@ TEST(Identification, RecoversTheHiddenSpeedAndFlagsWhatTheLogCannotTell) {
   // friction (the free parameters), read by its 1e-4 rad encoder plus
   // 2e-4 rad of sensor noise.
   const bool short_run = std::getenv("TELECOSIM_SHORT_TESTS") != nullptr;
-  const fs::path hidden = hidden_parameters({{"luff.valve_flow", 1.2},
-                                             {"luff.stiffness", 0.75},
-                                             {"luff.coulomb_friction", 0.8}});
+  const fs::path hidden = hidden_parameters(
+      {{"luff.valve_flow", 1.2}, {"luff.stiffness", 0.75}, {"luff.coulomb_friction", 0.8}});
   const std::optional<double> stop = short_run ? std::optional<double>(30.0) : std::nullopt;
   const fs::path fit_log = make_log("luff.yaml", scratch() / "fit.csv", hidden, stop);
   add_noise(fit_log, "luff", 2e-4);
@@ -238,9 +236,9 @@ TEST(Identification, RecoversTheHiddenSpeedAndFlagsWhatTheLogCannotTell) {
   const std::vector<std::string> names{"luff.valve_flow", "luff.stiffness",
                                        "luff.coulomb_friction"};
   const std::vector<double> truth{3.0e-3 * 1.2, 2.0e8 * 0.75, 20000 * 0.8};
-  cm::Identifier identifier(base, base.parse_spec("luff.valve_flow,luff.stiffness,luff.coulomb_friction"),
-                            {cm::read_machine_log(fit_log)}, {cm::read_machine_log(held_log)},
-                            options);
+  cm::Identifier identifier(
+      base, base.parse_spec("luff.valve_flow,luff.stiffness,luff.coulomb_friction"),
+      {cm::read_machine_log(fit_log)}, {cm::read_machine_log(held_log)}, options);
   const cm::IdentificationResult r = identifier.run();
   ASSERT_EQ(r.parameters.size(), 3u);
   // The speed: identified, within 1 % of the hidden value.

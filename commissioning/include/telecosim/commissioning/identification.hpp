@@ -38,8 +38,7 @@ struct Replay {
 /// @throws std::runtime_error with the twin's message if it rejects the
 ///         parameters or discards a step.
 [[nodiscard]] Replay replay_log(const std::shared_ptr<const fmu_import::Fmu>& twin,
-                                const MachineLog& log,
-                                const std::filesystem::path& parameter_file,
+                                const MachineLog& log, const std::filesystem::path& parameter_file,
                                 std::size_t rows = 0);
 
 /// Axes a log excites: commanded beyond 5 % at some row, with the position logged.
@@ -57,12 +56,13 @@ struct IdentificationOptions {
   /// per axis (its parameters against its own positions; the circuit's
   /// parameters, if any, last against all).
   bool joint = false;
-  int presearch = 16;         ///< seeded samples of the box (with the prior) before the local fits
-  int starts = 2;             ///< local fits from the best samples
-  int max_iterations = 30;    ///< Ceres iterations per local fit
-  double step = 3e-2;         ///< finite-difference step in ln(parameter): a secant over friction's kinks
-  double max_relative_error = 0.05;  ///< 1-sigma relative standard error to call a parameter identified
-  double robust_scale = 0;    ///< Huber threshold on error / range; 0 = plain least squares
+  int presearch = 16;       ///< seeded samples of the box (with the prior) before the local fits
+  int starts = 2;           ///< local fits from the best samples
+  int max_iterations = 30;  ///< Ceres iterations per local fit
+  double step = 3e-2;  ///< finite-difference step in ln(parameter): a secant over friction's kinks
+  double max_relative_error =
+      0.05;                 ///< 1-sigma relative standard error to call a parameter identified
+  double robust_scale = 0;  ///< Huber threshold on error / range; 0 = plain least squares
   std::uint64_t seed = 1;
   std::function<void(const std::string&)> progress;  ///< one line per stage (may be empty)
 };
@@ -73,7 +73,7 @@ struct ParameterEstimate {
   double fitted = 0;          ///< the fit's value, identified or not
   double relative_error = 0;  ///< 1-sigma standard error of ln(value) (about relative)
   bool identified = false;
-  std::string note;           ///< why it is not identified, or at a bound
+  std::string note;  ///< why it is not identified, or at a bound
 };
 
 struct AxisFit {
@@ -138,7 +138,7 @@ class Identifier {
 /// The identification report (Markdown): NRMSE per log and axis before and
 /// after, on the fitting and held-out logs, and the parameter table.
 [[nodiscard]] std::string identification_report(const Identifier& identifier,
-                                                 const IdentificationResult& result,
-                                                 const std::string& command);
+                                                const IdentificationResult& result,
+                                                const std::string& command);
 
 }  // namespace telecosim::commissioning
