@@ -66,7 +66,11 @@ TEST(Replay, ReproducesTheTwinsOwnLogExactly) {
   // on its encoders; replaying the same commands open loop into the same
   // twin must read the same, bit for bit, on every row (alignment of
   // commands, initial state and payload events).
-  const fs::path log_file = make_log("luff.yaml", scratch() / "luff_default.csv");
+  // Under the sanitizers (a Debug build, 60x slower) the first 12 s: the
+  // initial state and the big step; else all of it, the payload included.
+  const std::optional<double> stop =
+      std::getenv("TELECOSIM_SHORT_TESTS") ? std::optional<double>(12.0) : std::nullopt;
+  const fs::path log_file = make_log("luff.yaml", scratch() / "luff_default.csv", {}, stop);
   const cm::MachineLog log = cm::read_machine_log(log_file);
   const cm::Replay r = cm::replay_log(twin(), log, kBase);
   for (std::size_t a = 0; a < kAxes.size(); ++a) {
@@ -218,10 +222,16 @@ TEST(Identification, RecoversTheHiddenSpeedAndFlagsWhatTheLogCannotTell) {
   // prior file by +20 % valve flow, -25 % stiffness and -20 % Coulomb
   // friction (the free parameters), read by its 1e-4 rad encoder plus
   // 2e-4 rad of sensor noise.
+  // Under the sanitizers (60x slower): the speed alone, from the first 8 s
+  // (the big step), with a short search.
   const bool short_run = std::getenv("TELECOSIM_SHORT_TESTS") != nullptr;
-  const fs::path hidden = hidden_parameters(
-      {{"luff.valve_flow", 1.2}, {"luff.stiffness", 0.75}, {"luff.coulomb_friction", 0.8}});
-  const std::optional<double> stop = short_run ? std::optional<double>(30.0) : std::nullopt;
+  std::vector<std::pair<std::string, double>> hidden_factors{{"luff.valve_flow", 1.2}};
+  if (!short_run) {
+    hidden_factors.push_back({"luff.stiffness", 0.75});
+    hidden_factors.push_back({"luff.coulomb_friction", 0.8});
+  }
+  const fs::path hidden = hidden_parameters(hidden_factors);
+  const std::optional<double> stop = short_run ? std::optional<double>(8.0) : std::nullopt;
   const fs::path fit_log = make_log("luff.yaml", scratch() / "fit.csv", hidden, stop);
   add_noise(fit_log, "luff", 2e-4);
   // Held out: another loop gain, so other commands.
@@ -230,17 +240,21 @@ TEST(Identification, RecoversTheHiddenSpeedAndFlagsWhatTheLogCannotTell) {
   cm::IdentificationOptions options;
   options.twin_fmu = TELECOSIM_TELEHANDLER_TWIN_FMU;
   options.jobs = 2;
-  options.presearch = short_run ? 2 : 8;
-  options.max_iterations = short_run ? 8 : 30;
+  options.presearch = short_run ? 0 : 8;
+  options.starts = short_run ? 1 : 2;
+  options.max_iterations = short_run ? 5 : 30;
   const cm::TwinParameterFile base(kBase);
-  const std::vector<std::string> names{"luff.valve_flow", "luff.stiffness",
-                                       "luff.coulomb_friction"};
+  std::vector<std::string> names;
+  std::string spec;
+  for (const auto& [name, _] : hidden_factors) {
+    names.push_back(name);
+    spec += (spec.empty() ? "" : ",") + name;
+  }
   const std::vector<double> truth{3.0e-3 * 1.2, 2.0e8 * 0.75, 20000 * 0.8};
-  cm::Identifier identifier(
-      base, base.parse_spec("luff.valve_flow,luff.stiffness,luff.coulomb_friction"),
-      {cm::read_machine_log(fit_log)}, {cm::read_machine_log(held_log)}, options);
+  cm::Identifier identifier(base, base.parse_spec(spec), {cm::read_machine_log(fit_log)},
+                            {cm::read_machine_log(held_log)}, options);
   const cm::IdentificationResult r = identifier.run();
-  ASSERT_EQ(r.parameters.size(), 3u);
+  ASSERT_EQ(r.parameters.size(), names.size());
   // The speed: identified, within 1 % of the hidden value.
   EXPECT_TRUE(r.parameters[0].identified) << r.parameters[0].note;
   EXPECT_NEAR(r.parameters[0].value / truth[0], 1.0, 0.01);
