@@ -1,11 +1,14 @@
-# Identification excitation of the luff: a proportional loop (gains.yaml)
-# follows luff_trajectory.yaml twice, the second time with a 1000 kg panel on
-# the hook (picked up at 72 s: load-dependent friction and the oil column's
-# stiffness under load). The other axes hold. Runs unchanged through the
-# hardware component (swap the plant's fmu line, as hil_step_response.yaml).
+# Identification excitation of the luff (the two lift cylinders on their pin triangle), written by
+# excitation.py: a proportional loop (gains.yaml, no integral action to hide
+# friction) follows luff_trajectory.yaml: big steps (the speed), small steps
+# (the proportional range), holds (the oil column and the compliance), slow
+# reversals (friction, backlash), a chirp (the dynamics); twice, the second
+# time with a 1000 kg panel picked up at 47 s. The other axes hold, valves
+# closed. Runs unchanged through the hardware component (swap the plant's fmu
+# line, as hil_step_response.yaml does).
 #   build/default/master/telecosim run examples/identification/luff.yaml
 simulation:
-  stop_time_s: 144
+  stop_time_s: 94
   step_size_s: 0.01
   order: [ref, plant, ctrl]
 components:
@@ -31,7 +34,7 @@ connections:
   - ctrl.cmd.* -> plant.cmd.*
   - plant.q.* -> ctrl.q.*
 events:
-  - {time_s: 72, set: plant.payload_mass_kg, value: 1000}
+  - {time_s: 47, set: plant.payload_mass_kg, value: 1000}
 record:
   file: ../../results/identification/luff.csv
   variables: [ref.ref.*, plant.q.*, ctrl.cmd.*, plant.payload_mass_kg]
