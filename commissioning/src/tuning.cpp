@@ -138,6 +138,7 @@ Tuner::Tuner(const std::vector<std::filesystem::path>& files, TuningConfig confi
             std::vector<Config> scenarios;
             for (const auto& f : files) {
               Config c = master::load_config(f);
+              for (const std::string& o : config_.overrides) master::apply_override(c, o);
               if (c.metrics.empty()) {
                 throw std::runtime_error(c.file.string() +
                                          ": a tuned scenario needs a 'metrics' section (its "

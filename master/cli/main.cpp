@@ -306,6 +306,8 @@ int main(int argc, char** argv) {
   tune_cmd->add_option(
       "--gains-out", tune_args.gains_out,
       "gains YAML to write or update (default <output-dir>/gains_<algorithm>.yaml)");
+  tune_cmd->add_option("--set", tune_args.assignments,
+                       "comp.var=value in every scenario (e.g. plant.parameter_file=twin.yaml)");
   tune_cmd->add_option("--evaluate", tune_args.evaluate,
                        "only compare ALGORITHM[@GAINS_FILE],... on the held-out trials");
 

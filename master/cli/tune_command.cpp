@@ -86,6 +86,7 @@ int tune_command(const TuneArguments& args) {
   if (args.generations) config.optimiser.generations = *args.generations;
   if (args.population) config.optimiser.population = *args.population;
   if (args.local_evaluations) config.optimiser.local_evaluations = *args.local_evaluations;
+  config.overrides = args.assignments;
   const std::vector<fs::path> files(args.configs.begin(), args.configs.end());
   const auto wall_start = std::chrono::steady_clock::now();
   auto elapsed = [&] {

@@ -19,8 +19,9 @@ struct TuneArguments {
   std::optional<int> population;
   std::optional<int> local_evaluations;
   std::string output_dir = "results/tune";
-  std::string gains_out;  ///< default <output_dir>/gains_<algorithm>.yaml
-  std::string evaluate;   ///< comma-separated variants: evaluate only
+  std::string gains_out;                 ///< default <output_dir>/gains_<algorithm>.yaml
+  std::string evaluate;                  ///< comma-separated variants: evaluate only
+  std::vector<std::string> assignments;  ///< --set comp.var=value, in every scenario
   std::string command_line;
 };
 

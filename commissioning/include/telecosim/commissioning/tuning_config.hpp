@@ -103,6 +103,9 @@ struct TuningConfig {
   OptimiserSettings optimiser;
   int held_out_trials = 20;
   unsigned held_out_seed = 1001;
+  /// "component.variable=value" set in every scenario (`tune --set`), e.g.
+  /// the identified twin's parameter_file.
+  std::vector<std::string> overrides;
 };
 
 /// Defaults for `algorithm`: the free gains and their bounds.
