@@ -238,16 +238,37 @@ class ReplayCost : public ceres::CostFunction {
         xs[j] = x[j];
       }
     }
-    const auto r = identifier_.residuals(group_, points);
-    for (const auto& ri : r) {
-      if (!ri) return false;
+    auto r = identifier_.residuals(group_, points);
+    if (!r[0]) return false;
+    // A forward step the twin refuses (a stiffness too high for its physics
+    // step, Coulomb above static friction) is taken backward instead.
+    std::vector<double> sign(p, 1.0);
+    if (jacobian) {
+      std::vector<std::size_t> retry;
+      std::vector<std::vector<double>> back;
+      for (std::size_t j = 0; j < p; ++j) {
+        if (r[j + 1]) continue;
+        std::vector<double> xs(x, x + p);
+        xs[j] -= identifier_.options_.step;
+        retry.push_back(j);
+        back.push_back(with_group(identifier_.parameters_, group_, xs.data()));
+      }
+      if (!retry.empty()) {
+        auto rb = identifier_.residuals(group_, back);
+        for (std::size_t k = 0; k < retry.size(); ++k) {
+          if (!rb[k]) return false;
+          r[retry[k] + 1] = std::move(rb[k]);
+          sign[retry[k]] = -1.0;
+        }
+      }
     }
     const std::size_t m = group_.residual_count;
     std::copy(r[0]->begin(), r[0]->end(), residuals);
     if (jacobian) {
       for (std::size_t k = 0; k < m; ++k) {
         for (std::size_t j = 0; j < p; ++j) {
-          jacobians[0][k * p + j] = ((*r[j + 1])[k] - (*r[0])[k]) / identifier_.options_.step;
+          jacobians[0][k * p + j] =
+              sign[j] * ((*r[j + 1])[k] - (*r[0])[k]) / identifier_.options_.step;
         }
       }
     }
@@ -404,7 +425,6 @@ IdentificationResult Identifier::run() {
     result.parameters[i].value = result.parameters[i].fitted = parameters_[i].prior;
   }
 
-  std::mt19937_64 rng(options_.seed);
   for (Group& g : groups) {
     if (g.logs.empty()) {
       for (std::size_t i : g.free) {
@@ -427,7 +447,12 @@ IdentificationResult Identifier::run() {
         upper[i] = std::log(f.upper / f.prior);
         start[i] = std::log(values[free[i]] / f.prior);
       }
-      // Pre-search: the current values and seeded samples of the box.
+      // Pre-search: the current values and seeded samples of the box (each
+      // group and pass its own stream: an axis's result does not depend on
+      // how the others went).
+      std::seed_seq seeds{options_.seed, static_cast<std::uint64_t>(&g - groups.data()),
+                          static_cast<std::uint64_t>(pass)};
+      std::mt19937_64 rng(seeds);
       std::vector<std::vector<double>> samples{start};
       for (int s = 0; s < options_.presearch; ++s) {
         std::vector<double> x(p);
@@ -445,6 +470,7 @@ IdentificationResult Identifier::run() {
       }
       std::stable_sort(ranked.begin(), ranked.end());
       std::vector<double> best;
+      std::vector<std::pair<double, std::vector<double>>> fits;  // every local fit's cost and x
       double best_cost = INFINITY;
       for (int s = 0; s < std::min<int>(options_.starts, static_cast<int>(ranked.size())); ++s) {
         if (!std::isfinite(ranked[s].first)) break;
@@ -468,6 +494,7 @@ IdentificationResult Identifier::run() {
             exact_number(ranked[s].first) + ": " + exact_number(summary.final_cost) + " after " +
             std::to_string(summary.iterations.size()) + " iterations (" +
             ceres::TerminationTypeToString(summary.termination_type) + ")");
+        fits.emplace_back(summary.final_cost, x);
         if (summary.final_cost < best_cost) {
           best_cost = summary.final_cost;
           best = x;
@@ -483,12 +510,31 @@ IdentificationResult Identifier::run() {
 
       // Jacobian at the optimum: covariance s^2 (J^T J)^-1, s^2 from the
       // residuals with their lag-1 autocorrelation (model error is not white).
-      ReplayCost cost(*this, g);
-      std::vector<double> res(g.residual_count), jac(g.residual_count * p);
-      double* jp = jac.data();
-      const double* xp = best.data();
-      if (!cost.Evaluate(&xp, res.data(), &jp)) {
-        throw std::runtime_error(g.name + ": the twin failed at the optimum");
+      // The Jacobian for the errors is a central secant over +-h_c
+      // (covariance_step, wider than the fit's): on a cost that stiction and
+      // quantisation make kinked, a narrow secant can be steep where the
+      // valley is wide, and call a parameter precise that is not.
+      std::vector<std::vector<double>> around{with_group(parameters_, g, best.data())};
+      for (std::size_t j = 0; j < p; ++j) {
+        for (const double side : {1.0, -1.0}) {
+          std::vector<double> xs = best;
+          xs[j] = std::clamp(xs[j] + side * options_.covariance_step, lower[j], upper[j]);
+          around.push_back(with_group(parameters_, g, xs.data()));
+        }
+      }
+      const auto rs = residuals(g, around);
+      if (!rs[0]) throw std::runtime_error(g.name + ": the twin failed at the optimum");
+      std::vector<double> res = *rs[0], jac(g.residual_count * p, 0.0);
+      for (std::size_t j = 0; j < p; ++j) {
+        const double hi = std::min(best[j] + options_.covariance_step, upper[j]);
+        const double lo = std::max(best[j] - options_.covariance_step, lower[j]);
+        const auto& plus = rs[1 + 2 * j] ? rs[1 + 2 * j] : rs[0];
+        const auto& minus = rs[2 + 2 * j] ? rs[2 + 2 * j] : rs[0];
+        const double width = (rs[1 + 2 * j] ? hi : best[j]) - (rs[2 + 2 * j] ? lo : best[j]);
+        if (!(width > 0)) continue;
+        for (std::size_t k = 0; k < g.residual_count; ++k) {
+          jac[k * p + j] = ((*plus)[k] - (*minus)[k]) / width;
+        }
       }
       const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>
           J(jac.data(), static_cast<Eigen::Index>(g.residual_count), static_cast<Eigen::Index>(p));
@@ -548,8 +594,24 @@ IdentificationResult Identifier::run() {
           result.correlation[free[i]][free[j]] = d > 0 ? cov(ii, jj) / d : (i == j ? 1.0 : 0.0);
         }
         est.identified = column > 0 && est.relative_error <= options_.max_relative_error;
+        // Local fits that end as good as the best (within 50 % of its cost)
+        // must agree: a cost that friction or backlash makes flat and kinked
+        // can show a steep secant where the valley is wide.
+        double spread = 0;
+        for (const auto& [fit_cost, fit_x] : fits) {
+          if (fit_cost <= 1.5 * best_cost) spread = std::max(spread, std::abs(fit_x[i] - best[i]));
+        }
+        const bool disagree =
+            spread > std::max(3 * est.relative_error, options_.max_relative_error);
         if (column == 0) {
           est.note = "no effect on the logged positions";
+        } else if (est.identified && disagree) {
+          est.identified = false;
+          est.relative_error = std::max(est.relative_error, spread);
+          std::ostringstream why;
+          why.precision(2);
+          why << "local fits of equal cost disagree by " << 100 * spread << " %";
+          est.note = why.str();
         } else if (!est.identified) {
           std::size_t partner = i;
           double strongest = 0;
@@ -569,7 +631,9 @@ IdentificationResult Identifier::run() {
           }
           est.note = why.str();
         } else if (best[i] <= lower[i] + 1e-6 || best[i] >= upper[i] - 1e-6) {
-          est.note = "at its bound";
+          // The optimum is outside the box: the error says nothing about it.
+          est.identified = false;
+          est.note = "at its bound " + exact_number(est.fitted) + " (widen the bounds)";
         } else {
           est.note.clear();
         }

@@ -60,6 +60,9 @@ struct IdentificationOptions {
   int starts = 2;           ///< local fits from the best samples
   int max_iterations = 30;  ///< Ceres iterations per local fit
   double step = 3e-2;  ///< finite-difference step in ln(parameter): a secant over friction's kinks
+  /// Half-width in ln(parameter) of the central secant the standard errors
+  /// come from (wider than `step`: the valley, not a kink).
+  double covariance_step = 0.1;
   double max_relative_error =
       0.05;                 ///< 1-sigma relative standard error to call a parameter identified
   double robust_scale = 0;  ///< Huber threshold on error / range; 0 = plain least squares
