@@ -22,6 +22,13 @@ if(TELECOSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Under ASan, Eigen switches to its hand-made aligned allocator, while the
+  # libraries built without sanitizers (pagmo's CMA-ES, Ceres) allocate and
+  # free Eigen objects with plain malloc. Eigen's inline allocation functions
+  # are one definition for the whole program, so every translation unit must
+  # agree: plain malloc, which glibc (and ASan) align to 16 bytes on x86-64,
+  # what Eigen needs.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)

@@ -20,9 +20,3 @@ target_include_directories(telecosim_commissioning PUBLIC ${CMAKE_CURRENT_SOURCE
 target_link_libraries(telecosim_commissioning PUBLIC telecosim::master telecosim::controller yaml-cpp
                       PRIVATE Pagmo::pagmo NLopt::nlopt Ceres::ceres telecosim::plant)
 telecosim_warnings(telecosim_commissioning)
-# pagmo's CMA-ES and xNES hold Eigen vectors allocated inside libpagmo (built
-# without sanitizers: Eigen frees with plain free). Under ASan, Eigen would
-# switch this translation unit to its hand-made aligned allocator and free
-# those with the wrong function; glibc's (and ASan's) malloc is 16-byte
-# aligned on x86-64, which is what the library assumed.
-set_property(SOURCE src/optimiser.cpp APPEND PROPERTY COMPILE_DEFINITIONS EIGEN_MALLOC_ALREADY_ALIGNED=1)
