@@ -335,7 +335,7 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   id_cmd->add_flag("--joint", id_args.joint, "one problem for all parameters (default: per axis)");
   id_cmd->add_option("--jobs", id_args.jobs, "threads per process (default 0 = every core)");
-  id_cmd->add_option("--presearch", id_args.presearch, "samples of the bounds box (default 16)");
+  id_cmd->add_option("--presearch", id_args.presearch, "samples of the bounds box (default 32)");
   id_cmd->add_option("--starts", id_args.starts, "local fits from the best samples (default 2)");
   id_cmd->add_option("--iterations", id_args.iterations, "Ceres iterations per fit (default 30)");
   id_cmd->add_option("--max-relative-error", id_args.max_relative_error,

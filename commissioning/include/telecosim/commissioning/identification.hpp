@@ -56,7 +56,7 @@ struct IdentificationOptions {
   /// per axis (its parameters against its own positions; the circuit's
   /// parameters, if any, last against all).
   bool joint = false;
-  int presearch = 16;       ///< seeded samples of the box (with the prior) before the local fits
+  int presearch = 32;       ///< seeded samples of the box (with the prior) before the local fits
   int starts = 2;           ///< local fits from the best samples
   int max_iterations = 30;  ///< Ceres iterations per local fit
   double step = 3e-2;  ///< finite-difference step in ln(parameter): a secant over friction's kinks
