@@ -234,9 +234,10 @@ TEST(Identification, RecoversTheHiddenSpeedAndFlagsWhatTheLogCannotTell) {
   const std::optional<double> stop = short_run ? std::optional<double>(8.0) : std::nullopt;
   const fs::path fit_log = make_log("luff.yaml", scratch() / "fit.csv", hidden, stop);
   add_noise(fit_log, "luff", 2e-4);
-  // Held out: another loop gain, so other commands.
+  // Held out: the whole sequence 0.05 rad higher (the gains file would
+  // override a loop gain given as a parameter), so other commands.
   const fs::path held_log =
-      make_log("luff.yaml", scratch() / "held.csv", hidden, stop, {"ctrl.pid.kp.luff=4"});
+      make_log("luff.yaml", scratch() / "held.csv", hidden, stop, {"ref.signal.luff.offset=0.05"});
   cm::IdentificationOptions options;
   options.twin_fmu = TELECOSIM_TELEHANDLER_TWIN_FMU;
   options.jobs = 2;
