@@ -18,5 +18,6 @@ add_library(telecosim_commissioning STATIC
 add_library(telecosim::commissioning ALIAS telecosim_commissioning)
 target_include_directories(telecosim_commissioning PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(telecosim_commissioning PUBLIC telecosim::master telecosim::controller yaml-cpp
-                      PRIVATE Pagmo::pagmo NLopt::nlopt Ceres::ceres telecosim::plant)
+                      PRIVATE Pagmo::pagmo NLopt::nlopt Ceres::ceres telecosim::plant
+                              telecosim::axis_contract)
 telecosim_warnings(telecosim_commissioning)

@@ -14,6 +14,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "axis_contract.hpp"
 #include "telecosim/commissioning/exact_number.hpp"
 #include "telecosim/fmu_import/instance.hpp"
 #include "telecosim/master/trial_engine.hpp"
@@ -26,15 +27,10 @@ using controller::kAxisCount;
 
 namespace {
 
-// Joint outputs of the twin per axis (the three telescope stages sum to the
-// extension), in the order of the FMU's joint.* table.
-constexpr std::array<const char*, 9> kJoints{
-    "base_to_cylinder_joint",         "cylinder_to_arm1_joint",
-    "arm_link1_to_arm2_joint",        "arm_link2_to_arm3_joint",
-    "arm_link3_to_arm4_joint",        "arm_link4_to_armFork_joint",
-    "basket_link_to_armFork_joint",   "basket_crane_link_to_basket_link",
-    "winch_link_to_basket_crane_link"};
-constexpr std::array<std::size_t, 9> kJointAxis{0, 1, 2, 2, 2, 3, 4, 5, 6};
+// The twin's joint.* outputs and the axis each belongs to (the three
+// telescope stages sum to the extension): the axis contract's tables.
+using fmu::axis_contract::kJointAxis;
+using fmu::axis_contract::kJoints;
 
 double position_error(std::size_t axis, double simulated, double logged) {
   return controller::axis_error(kAxes[axis].kind, simulated, logged);
@@ -100,7 +96,7 @@ Replay replay_log(const std::shared_ptr<const fmu_import::Fmu>& twin, const Mach
     if (!log.q[a].empty())
       instance.set_real(vr_of(*twin, "initial." + axis), initial_position(log, a, rest));
   }
-  std::array<fmi2ValueReference, 9> joints{};
+  std::array<fmi2ValueReference, kJoints.size()> joints{};
   for (std::size_t j = 0; j < joints.size(); ++j) {
     joints[j] = vr_of(*twin, std::string("joint.") + kJoints[j]);
   }
@@ -125,7 +121,7 @@ Replay replay_log(const std::shared_ptr<const fmu_import::Fmu>& twin, const Mach
     out.q[a].reserve(n);
     out.q_encoder[a].reserve(n);
   }
-  std::array<double, 9> joint_values{};
+  std::array<double, kJoints.size()> joint_values{};
   std::array<double, kAxisCount> encoder{};
   auto record = [&] {
     instance.get_reals(joints, joint_values);
