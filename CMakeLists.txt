@@ -44,6 +44,7 @@ enable_testing()
 
 add_subdirectory(fmu_api)
 add_subdirectory(controller)
+add_subdirectory(contract)
 add_subdirectory(hardware)
 add_subdirectory(plant)
 add_subdirectory(master)

@@ -1,9 +1,5 @@
-# The drive vector's quantisation, shared with the twin (header only).
-add_library(telecosim_hardware_drive INTERFACE)
-target_include_directories(telecosim_hardware_drive INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-
-# The CAN hardware component: transport seam, J1939 codec (more to come:
-# CANopen encoders, telehandler_can.fmu, virtual bus and ECU).
+# The CAN hardware component: transport seam, J1939 and CANopen codecs, the
+# host's protocol stack, the virtual bus and socketcand.
 add_library(telecosim_hardware STATIC
   src/crc8.cpp
   src/j1939_id.cpp
@@ -17,7 +13,7 @@ add_library(telecosim_hardware STATIC
   src/socketcand_channel.cpp)
 add_library(telecosim::hardware ALIAS telecosim_hardware)
 target_include_directories(telecosim_hardware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(telecosim_hardware PUBLIC telecosim_hardware_drive)
+target_link_libraries(telecosim_hardware PUBLIC telecosim::contract_drive)
 telecosim_warnings(telecosim_hardware)
 
 # The virtual telehandler ECU: the twin behind the protocol.

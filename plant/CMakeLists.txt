@@ -26,7 +26,7 @@ add_library(telecosim::plant ALIAS telecosim_plant)
 target_include_directories(telecosim_plant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(telecosim_plant SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 find_package(yaml-cpp CONFIG REQUIRED)
-target_link_libraries(telecosim_plant PUBLIC Eigen3::Eigen telecosim_hardware_drive PRIVATE ${urdfdom_LIBRARIES} yaml-cpp)
+target_link_libraries(telecosim_plant PUBLIC Eigen3::Eigen telecosim::contract_drive PRIVATE ${urdfdom_LIBRARIES} yaml-cpp)
 telecosim_uses_simbody(telecosim_plant)
 # -UNDEBUG (for Simbody) would turn Eigen's run-time checks on in the hot
 # path; outside Debug builds they stay off in every translation unit that
@@ -35,14 +35,6 @@ target_compile_definitions(telecosim_plant PUBLIC $<$<NOT:$<CONFIG:Debug>>:EIGEN
 telecosim_warnings(telecosim_plant)
 # The twin's hot path: no errno from libm (lets sqrt inline), full optimisation.
 target_compile_options(telecosim_plant PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3 -fno-math-errno>)
-
-# The axis contract (DESIGN.md section 4) shared with telehandler_can.fmu.
-add_library(telecosim_axis_contract STATIC fmu/axis_contract.cpp)
-add_library(telecosim::axis_contract ALIAS telecosim_axis_contract)
-target_include_directories(telecosim_axis_contract PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/fmu)
-target_link_libraries(telecosim_axis_contract PUBLIC telecosim::fmu_framework)
-set_target_properties(telecosim_axis_contract PROPERTIES POSITION_INDEPENDENT_CODE ON)
-telecosim_warnings(telecosim_axis_contract)
 
 telecosim_add_fmu(NAME telehandler_twin SOURCES fmu/telehandler_twin.cpp
                   LINK_LIBRARIES telecosim::plant telecosim::axis_contract RESOURCES resources)

@@ -14,7 +14,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "axis_contract.hpp"
+#include "telecosim/contract/axis_contract.hpp"
 #include "telecosim/commissioning/exact_number.hpp"
 #include "telecosim/fmu_import/instance.hpp"
 #include "telecosim/master/trial_engine.hpp"

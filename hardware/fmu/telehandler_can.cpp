@@ -27,7 +27,7 @@
 #include <string>
 #include <thread>
 
-#include "axis_contract.hpp"
+#include "telecosim/contract/axis_contract.hpp"
 #include "telecosim/fmu/slave.hpp"
 #include "telecosim/hardware/can_channel.hpp"
 #include "telecosim/hardware/telehandler_host.hpp"

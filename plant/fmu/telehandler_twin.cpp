@@ -14,7 +14,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "axis_contract.hpp"
+#include "telecosim/contract/axis_contract.hpp"
 #include "telecosim/fmu/slave.hpp"
 #include "telecosim/plant/twin.hpp"
 

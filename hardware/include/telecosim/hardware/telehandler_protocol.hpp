@@ -25,10 +25,14 @@
 #include <optional>
 #include <span>
 
-#include "telecosim/hardware/drive_vector.hpp"
+#include "telecosim/contract/drive_vector.hpp"
 #include "telecosim/hardware/j1939_id.hpp"
 
 namespace telecosim::hardware {
+
+// The drive vector's quantisation is the machine contract's (shared with the twin).
+using contract::drive_fraction;
+using contract::quantise_drive;
 
 inline constexpr std::size_t kAxisCount = 7;
 inline constexpr std::int8_t kDriveNotSent = -128;

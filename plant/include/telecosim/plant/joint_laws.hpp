@@ -6,12 +6,12 @@
 
 #include <cstdint>
 
-#include "telecosim/hardware/drive_vector.hpp"
+#include "telecosim/contract/drive_vector.hpp"
 
 namespace telecosim::plant {
 
-using hardware::drive_fraction;
-using hardware::quantise_drive;
+using contract::drive_fraction;
+using contract::quantise_drive;
 
 /// Stribeck friction with a stiction region, eq. 3.
 struct FrictionParameters {

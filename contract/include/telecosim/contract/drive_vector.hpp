@@ -9,7 +9,7 @@
 #include <cmath>
 #include <cstdint>
 
-namespace telecosim::hardware {
+namespace telecosim::contract {
 
 /// A command in [-1, 1] is sent as round(127 c) clamped to [-127, 127];
 /// -128 is reserved ("not sent"). Non-finite commands are sent as 0.
@@ -21,4 +21,4 @@ namespace telecosim::hardware {
 /// The fraction of full valve opening a drive value stands for.
 [[nodiscard]] inline double drive_fraction(std::int8_t drive) { return drive / 127.0; }
 
-}  // namespace telecosim::hardware
+}  // namespace telecosim::contract

@@ -1,4 +1,4 @@
-#include "axis_contract.hpp"
+#include "telecosim/contract/axis_contract.hpp"
 
 #include <string>
 
