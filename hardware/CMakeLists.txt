@@ -6,6 +6,7 @@ add_library(telecosim_hardware STATIC
   src/telehandler_protocol.cpp
   src/can_channel.cpp
   src/canopen_encoder.cpp
+  src/machine_fault.cpp
   src/gateway_client.cpp
   src/telehandler_host.cpp
   src/virtual_bus.cpp

@@ -44,11 +44,12 @@ constexpr fmi2ValueReference kCommOk = kFirstOwnBoolean, kEnabled = kFirstOwnBoo
 constexpr fmi2ValueReference kCommandPeriod = kFirstOwnReal, kFeedbackTimeout = kFirstOwnReal + 1,
                              kResponseTimeout = kFirstOwnReal + 2,
                              kStartupTimeout = kFirstOwnReal + 3, kMaxRate = kFirstOwnReal + 4,
-                             kFeedbackAge = kFirstOwnReal + 5, kBasketAge = kFirstOwnReal + 6;
+                             kFeedbackAge = kFirstOwnReal + 5, kEnableTimeout = kFirstOwnReal + 6;
 constexpr fmi2ValueReference kFaultCode = kFirstOwnInteger, kRejected = kFirstOwnInteger + 1,
                              kBadFramesToFault = kFirstOwnInteger + 2,
                              kHostAddress = kFirstOwnInteger + 3,
-                             kGatewayAddress = kFirstOwnInteger + 4;
+                             kGatewayAddress = kFirstOwnInteger + 4,
+                             kMissedAnswers = kFirstOwnInteger + 5;
 constexpr fmi2ValueReference kBus = kFirstOwnString;
 constexpr std::uint32_t kSyncId = 0x080;
 
@@ -92,6 +93,21 @@ class TelehandlerCan final : public Slave {
           " must be at least 1");
     }
     config.gateway.max_command_rate_per_s = real(kMaxRate);
+    const double enable_timeout_s = real(kEnableTimeout);
+    if (!(enable_timeout_s >= period_s && enable_timeout_s <= 60.0)) {
+      throw std::invalid_argument("enable_timeout_s = " + std::to_string(enable_timeout_s) +
+                                  " is outside [command_period_s, 60] s");
+    }
+    config.gateway.enable_timeout_us =
+        static_cast<std::uint32_t>(std::lround(enable_timeout_s * 1e6));
+    config.basket.bad_frames_to_fault = config.gateway.bad_frames_to_fault;
+    config.winch.bad_frames_to_fault = config.gateway.bad_frames_to_fault;
+    config.missed_answers_to_fault = integer(kMissedAnswers);
+    if (config.missed_answers_to_fault < 1) {
+      throw std::invalid_argument(
+          "missed_answers_to_fault = " + std::to_string(config.missed_answers_to_fault) +
+          " must be at least 1");
+    }
     try {
       channel_.emplace(open_bus(string(kBus)));
     } catch (const std::exception& e) {
@@ -108,17 +124,31 @@ class TelehandlerCan final : public Slave {
       return true;
     };
     while (!host_->comm_ok() || !all_positions()) {
+      if (host_->gateway().fault() != hw::MachineFault::kNone) {
+        throw std::runtime_error("machine fault during bring-up on bus '" + string(kBus) +
+                                 "', neutral sent: " + fault_text());
+      }
       if (Clock::now() > deadline) {
         throw std::runtime_error("no feedback on bus '" + string(kBus) + "' within " +
                                  std::to_string(real(kStartupTimeout)) +
-                                 " s (startup_timeout_s): fault_code " +
-                                 std::to_string(static_cast<int>(host_->fault())) +
+                                 " s (startup_timeout_s): " + host_->fault_text() +
                                  "; is the machine (or telecosim ecu) on the bus?");
       }
       cycle();
     }
+    // Enable at rest and wait for the gateway to report "enabled": an
+    // interlock or a gateway that ignores the request fails here, not later
+    // with a machine that never moves.
     if (!host_->gateway().request_enable(true)) {
-      throw std::runtime_error("the gateway refused to enable");
+      throw std::runtime_error("the host could not request enable: " + host_->fault_text());
+    }
+    while (!host_->gateway().enable_confirmed()) {
+      if (host_->fault() != hw::MachineFault::kNone) {
+        go_neutral();
+        throw std::runtime_error("the machine did not enable on bus '" + string(kBus) +
+                                 "', neutral sent: " + fault_text());
+      }
+      cycle();
     }
     for (std::size_t a = 0; a < kAxes.size(); ++a) previous_[a] = *host_->position(a);
     write_outputs(0.0);
@@ -137,12 +167,10 @@ class TelehandlerCan final : public Slave {
     host_->gateway().set_commands(commands);
     for (long n = 0; n < cycles; ++n) {
       cycle();
-      if (host_->fault() != hw::HostFault::kNone) {
+      if (host_->fault() != hw::MachineFault::kNone) {
         go_neutral();
         write_outputs(step_s);
-        return StepResult::discard(current_time_s,
-                                   "machine fault, neutral sent: fault_code " +
-                                       std::to_string(static_cast<int>(host_->fault())),
+        return StepResult::discard(current_time_s, "machine fault, neutral sent: " + fault_text(),
                                    true);
       }
     }
@@ -165,6 +193,13 @@ class TelehandlerCan final : public Slave {
   }
 
  private:
+  /// The latched fault in words, with its code: "stale feedback (status
+  /// 120 ms old, limit 100 ms) [fault_code 1]".
+  std::string fault_text() const {
+    return host_->fault_text() + " [fault_code " +
+           std::to_string(static_cast<int>(host_->fault())) + "]";
+  }
+
   static Clock::duration seconds(double s) {
     return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
   }
@@ -231,8 +266,10 @@ class TelehandlerCan final : public Slave {
       sync.length = 0;
       answered_ = false;
       awaiting_winch_position_ = false;
+      host_->sync_sent();
       send(sync);
       receive_until(start + seconds(real(kResponseTimeout)), [&] { return answered_; });
+      host_->answer_wait_over(real(kResponseTimeout) * 1e3);
     } else {
       receive_until(start + std::chrono::microseconds(period_us_), [] { return false; });
     }
@@ -270,11 +307,9 @@ class TelehandlerCan final : public Slave {
       const double q = real(at(kQ, kJointAxis[j]));
       real(at(kJoint, j)) = kJointAxis[j] == 2 ? q / 3.0 : q;
     }
-    const bool fault = host_->fault() != hw::HostFault::kNone;
+    const bool fault = host_->fault() != hw::MachineFault::kNone;
     if (fault && !boolean(kFault)) {
-      log(fmi2Warning, "logStatusWarning",
-          "machine fault " + std::to_string(static_cast<int>(host_->fault())) +
-              "; neutral and stop sent");
+      log(fmi2Warning, "logStatusWarning", "machine fault, neutral sent: " + fault_text());
     }
     set_boolean(kFault, fault);
     set_boolean(kReady, !fault && host_->gateway().enabled());
@@ -318,7 +353,8 @@ std::vector<Variable> variables() {
   v.push_back(boolean_output("enabled", kEnabled, "the host has the machine enabled"));
   v.push_back(own("fault_code", kFaultCode, VariableType::kInteger, out, {}, "",
                   "0 none, 1 stale feedback, 2 repeated bad frames, 3 gateway fault, "
-                  "4 basket encoder, 5 winch encoder"));
+                  "4 basket encoder, 5 winch encoder, 6 gateway not enabled "
+                  "(docs/can-protocol.md)"));
   v.push_back(own("rejected_frames", kRejected, VariableType::kInteger, out, {}, "",
                   "gateway frames rejected (CRC, counter, value, length)"));
   v.push_back(real_output("feedback_age_s", kFeedbackAge, "s",
@@ -334,6 +370,11 @@ std::vector<Variable> variables() {
                              "feedback older than this latches a stale-feedback fault"));
   v.push_back(real_parameter("response_timeout_s", kResponseTimeout, 0.5, "s",
                              "lockstep: wall time to wait for the answer to a SYNC"));
+  v.push_back(real_parameter("enable_timeout_s", kEnableTimeout, 0.2, "s",
+                             "machine time for the gateway to report enabled after the request"));
+  v.push_back(integer_parameter("missed_answers_to_fault", kMissedAnswers, 2,
+                                "lockstep: SYNCs in a row a node leaves unanswered before the "
+                                "stale fault"));
   v.push_back(real_parameter("startup_timeout_s", kStartupTimeout, 2.0, "s",
                              "wall time to wait for feedback at initialisation"));
   v.push_back(real_parameter("max_command_rate_per_s", kMaxRate, 0.0, "1/s",

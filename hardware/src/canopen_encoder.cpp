@@ -29,6 +29,7 @@ EncoderConfig winch_encoder_config() {
   c.single_turn = false;
   c.counter_bits = 24;
   c.counts_per_unit = 10000;
+  c.first_reading_from = -std::ldexp(1.0, c.counter_bits - 1) / c.counts_per_unit;  // signed
   return c;
 }
 
@@ -54,13 +55,39 @@ void CanopenEncoder::start_configuration() {
   ++configurations_;
 }
 
+bool CanopenEncoder::check(bool ok, std::size_t k, FrameError error) {
+  if (ok) {
+    bad_in_a_row_[k] = 0;
+    return true;
+  }
+  ++rejected_;
+  if (++bad_in_a_row_[k] >= config_.bad_frames_to_fault && state_ != State::kFault) {
+    state_ = State::kFault;
+    stale_reason_ = std::string(k == 0 ? "heartbeat" : "position") + " rejected " +
+                    std::to_string(bad_in_a_row_[k]) +
+                    " times in a row, last: " + frame_error_name(error);
+  }
+  return false;
+}
+
+void CanopenEncoder::go_stale(const char* what, std::uint32_t age_us, std::uint32_t limit_us) {
+  state_ = State::kStale;
+  stale_reason_ = std::string(what) + " " + std::to_string((age_us + 500) / 1000) +
+                  " ms old, limit " + std::to_string((limit_us + 500) / 1000) + " ms";
+}
+
 void CanopenEncoder::receive(const CanMessage& m) {
-  if (m.extended) return;
+  if (m.extended || state_ == State::kFault) return;
   const std::uint8_t n = config_.node_id;
-  if (m.id == 0x700u + n && m.length >= 1) {
+  if (m.id == 0x700u + n) {
+    const std::uint8_t nmt = m.length >= 1 ? m.data[0] : 0xFF;
+    if (!check(m.length >= 1 && (nmt == 0x00 || nmt == 0x04 || nmt == 0x05 || nmt == 0x7F), 0,
+               m.length >= 1 ? FrameError::kInvalidValue : FrameError::kWrongLength)) {
+      return;
+    }
     since_heartbeat_us_ = 0;
-    const std::uint8_t nmt = m.data[0];
     if (nmt == 0x00) {
+      if (state_ == State::kOperational) reboot_ = "rebooted: boot-up heartbeat while operational";
       start_configuration();  // boot-up: (re)configure
     } else if (state_ == State::kWaitingForBoot || state_ == State::kStale) {
       start_configuration();
@@ -79,18 +106,26 @@ void CanopenEncoder::receive(const CanMessage& m) {
     }
     return;
   }
-  if (m.id == 0x180u + n && m.length >= 4) {
+  if (m.id == 0x180u + n) {
+    if (m.length < 4) {
+      (void)check(false, 1, FrameError::kWrongLength);
+      return;
+    }
     const std::uint32_t raw = m.data[0] | (static_cast<std::uint32_t>(m.data[1]) << 8) |
                               (static_cast<std::uint32_t>(m.data[2]) << 16) |
                               (static_cast<std::uint32_t>(m.data[3]) << 24);
     const double modulus = config_.single_turn ? static_cast<double>(config_.counts_per_turn)
                                                : std::ldexp(1.0, config_.counter_bits);
-    const double value = std::fmod(static_cast<double>(raw), modulus);
+    const double value = static_cast<double>(raw);
+    if (!check(value < modulus, 1, FrameError::kInvalidValue)) return;
     if (!has_position_) {
-      unwrapped_counts_ = value;
+      // The one reading of this value's class (value + k * modulus) inside
+      // the joint's range.
+      const double lowest = (config_.first_reading_from - config_.offset) * config_.counts_per_unit;
+      unwrapped_counts_ = value + modulus * std::ceil((lowest - value) / modulus);
     } else {
       // Unwrap by the shortest step across the counter's boundary.
-      double step = value - std::fmod(static_cast<double>(last_raw_), modulus);
+      double step = value - static_cast<double>(last_raw_);
       if (step > modulus / 2) step -= modulus;
       if (step < -modulus / 2) step += modulus;
       unwrapped_counts_ += step;
@@ -101,18 +136,42 @@ void CanopenEncoder::receive(const CanMessage& m) {
   }
 }
 
+std::string CanopenEncoder::problem() const {
+  std::string p;
+  switch (state_) {
+    case State::kWaitingForBoot:
+      p = "no boot-up or heartbeat";
+      break;
+    case State::kConfiguring:
+      p = "configuring: SDO download of 0x1800 sub 5 unanswered";
+      break;
+    case State::kStarting:
+      p = "NMT start sent, not operational yet";
+      break;
+    case State::kOperational:
+      if (!has_position_) p = "operational, no position yet";
+      break;
+    case State::kStale:
+    case State::kFault:
+      p = stale_reason_;
+      break;
+  }
+  if (!reboot_.empty() && !p.empty()) p = reboot_ + "; " + p;
+  return p;
+}
+
 std::vector<CanMessage> CanopenEncoder::process(std::uint32_t elapsed_us) {
   std::vector<CanMessage> out;
   since_heartbeat_us_ += elapsed_us;
   since_position_us_ += elapsed_us;
   since_request_us_ += elapsed_us;
   const std::uint8_t n = config_.node_id;
-  if (state_ != State::kWaitingForBoot && state_ != State::kStale &&
+  if (state_ != State::kWaitingForBoot && state_ != State::kStale && state_ != State::kFault &&
       since_heartbeat_us_ > config_.heartbeat_timeout_us) {
-    state_ = State::kStale;
+    go_stale("heartbeat", since_heartbeat_us_, config_.heartbeat_timeout_us);
   }
   if (state_ == State::kOperational && since_position_us_ > config_.position_timeout_us) {
-    state_ = State::kStale;
+    go_stale("position", since_position_us_, config_.position_timeout_us);
   }
   if (state_ == State::kConfiguring) {
     if (pending_sdo_ || since_request_us_ > config_.sdo_timeout_us) {

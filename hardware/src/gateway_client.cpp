@@ -4,47 +4,114 @@
 #include <cmath>
 
 namespace telecosim::hardware {
+namespace {
 
-void GatewayClient::reject() {
-  ++rejected_;
-  if (++consecutive_bad_ >= config_.bad_frames_to_fault) latch(ClientFault::kBadFrames);
+constexpr std::array<GatewayMessage, 3> kPositionMessages{GatewayMessage::kPositionsSlewLuff,
+                                                          GatewayMessage::kPositionsExtensionFork,
+                                                          GatewayMessage::kPositionsCrane};
+
+const char* state_name(MachineState s) {
+  switch (s) {
+    case MachineState::kOff:
+      return "off";
+    case MachineState::kReady:
+      return "ready";
+    case MachineState::kEnabled:
+      return "enabled";
+    case MachineState::kFault:
+      return "fault";
+  }
+  return "unknown";
 }
 
-void GatewayClient::latch(ClientFault fault) {
-  if (fault_ == ClientFault::kNone) fault_ = fault;
+std::string ms(std::uint32_t us) { return std::to_string((us + 500) / 1000) + " ms"; }
+
+}  // namespace
+
+const char* message_name(GatewayMessage message) {
+  switch (message) {
+    case GatewayMessage::kStatus:
+      return "status";
+    case GatewayMessage::kPositionsSlewLuff:
+      return "positions slew/luff";
+    case GatewayMessage::kPositionsExtensionFork:
+      return "positions extension/fork";
+    case GatewayMessage::kPositionsCrane:
+      return "position crane";
+    case GatewayMessage::kCommandEcho:
+      return "command echo";
+  }
+  return "unknown message";
+}
+
+void GatewayClient::accept(GatewayMessage m) {
+  Expected& e = expected(m);
+  e.seen = true;
+  e.age_us = 0;
+  e.bad_in_a_row = 0;
+}
+
+void GatewayClient::reject(GatewayMessage m, FrameError error) {
+  ++rejected_;
+  Expected& e = expected(m);
+  if (++e.bad_in_a_row >= config_.bad_frames_to_fault) {
+    latch(MachineFault::kBadFrames, std::string(message_name(m)) + " rejected " +
+                                        std::to_string(e.bad_in_a_row) +
+                                        " times in a row, last: " + frame_error_name(error));
+  }
+}
+
+void GatewayClient::latch(MachineFault fault, std::string detail) {
+  if (fault_.code == MachineFault::kNone) fault_ = {fault, std::move(detail)};
   enabled_ = false;
+  confirmed_ = false;
+}
+
+void GatewayClient::receive_status(const CanMessage& m) {
+  FrameError error{};
+  const auto s = decode_status(m, config_.addresses, &error);
+  if (!s) return reject(GatewayMessage::kStatus, error);
+  status_ = *s;
+  accept(GatewayMessage::kStatus);
+  // The echo says whether the gateway takes our commands: while we drive,
+  // it must be the counter just sent or the one before (a status may leave
+  // the gateway before our latest command reaches it).
+  if (sent_any_ && sent_.enable) {
+    if (s->echoed_counter == sent_.counter || s->echoed_counter == previous_counter_) {
+      accept(GatewayMessage::kCommandEcho);
+    } else {
+      reject(GatewayMessage::kCommandEcho, FrameError::kStaleEcho);
+    }
+  }
+  if (s->state == MachineState::kFault) {
+    latch(MachineFault::kGatewayFault,
+          "the gateway reports fault code " + std::to_string(s->fault_code));
+  } else if (enabled_ && s->state == MachineState::kEnabled) {
+    confirmed_ = true;
+  } else if (enabled_ && confirmed_) {
+    latch(MachineFault::kNotEnabled,
+          std::string("the gateway left 'enabled': it reports '") + state_name(s->state) + "'");
+  }
 }
 
 void GatewayClient::receive(const CanMessage& m) {
   if (!m.extended) return;  // CANopen traffic is not ours
   const auto id = J1939Id::unpack(m.id);
   if (!id || id->source != config_.addresses.gateway) return;  // other nodes
+  if (id->pgn == kPgnStatus) return receive_status(m);
+  if (id->pgn < kPgnPositionsSlewLuff || id->pgn > kPgnPositionsCrane) return;  // other PGNs
+  const std::size_t k = id->pgn - kPgnPositionsSlewLuff;
+  const GatewayMessage message = kPositionMessages[k];
   FrameError error{};
-  if (id->pgn == kPgnStatus) {
-    const auto s = decode_status(m, config_.addresses, &error);
-    if (!s) return reject();
-    status_ = *s;
-    has_status_ = true;
-    feedback_age_us_ = 0;
-    consecutive_bad_ = 0;
-    if (s->state == MachineState::kFault) latch(ClientFault::kGatewayFault);
-    return;
-  }
-  if (id->pgn == kPgnPositionsSlewLuff || id->pgn == kPgnPositionsExtensionFork ||
-      id->pgn == kPgnPositionsCrane) {
-    const auto p = decode_positions(m, config_.addresses, &error);
-    if (!p) return reject();
-    const std::size_t k = id->pgn - kPgnPositionsSlewLuff;
-    if (has_position_sequence_[k] && p->sequence == last_position_sequence_[k]) {
-      return reject();  // a repeated frame is stale data
-    }
-    has_position_sequence_[k] = true;
-    last_position_sequence_[k] = p->sequence;
-    consecutive_bad_ = 0;
-    static constexpr std::size_t kAxes[3][2] = {{0, 1}, {2, 3}, {5, 5}};
-    positions_[kAxes[k][0]] = p->first;
-    if (k < 2) positions_[kAxes[k][1]] = p->second;
-  }
+  const auto p = decode_positions(m, config_.addresses, &error);
+  if (!p) return reject(message, error);
+  Expected& e = expected(message);
+  if (e.sequence == p->sequence) return reject(message, FrameError::kRepeatedCounter);
+  e.sequence = p->sequence;
+  accept(message);
+  static constexpr std::size_t kAxes[3][2] = {{0, 1}, {2, 3}, {5, 5}};
+  positions_[kAxes[k][0]] = p->first;
+  if (k < 2) positions_[kAxes[k][1]] = p->second;
 }
 
 void GatewayClient::set_commands(const std::array<double, kAxisCount>& commands) {
@@ -56,30 +123,64 @@ void GatewayClient::set_commands(const std::array<double, kAxisCount>& commands)
 bool GatewayClient::request_enable(bool enable) {
   if (!enable) {
     enabled_ = false;
+    confirmed_ = false;
     return false;
   }
   if (enabled_) return true;
   const bool at_rest = std::all_of(requested_.begin(), requested_.end(),
                                    [](double c) { return quantise_drive(c) == 0; });
-  enabled_ = at_rest && fault_ == ClientFault::kNone && comm_ok();
+  enabled_ = at_rest && fault_.code == MachineFault::kNone && comm_ok();
+  confirmed_ = false;
+  since_enable_us_ = 0;
   return enabled_;
 }
 
 void GatewayClient::reset_fault() {
-  fault_ = ClientFault::kNone;
-  consecutive_bad_ = 0;
+  fault_ = {};
+  for (Expected& e : expected_) e.bad_in_a_row = 0;
 }
 
 bool GatewayClient::comm_ok() const {
-  return has_status_ && feedback_age_us_ <= config_.feedback_timeout_us &&
-         fault_ == ClientFault::kNone;
+  return fault_.code == MachineFault::kNone && missing().empty();
+}
+
+std::string GatewayClient::missing() const {
+  std::string m;
+  for (std::size_t k = 0; k < static_cast<std::size_t>(GatewayMessage::kCommandEcho); ++k) {
+    const Expected& e = expected_[k];
+    if (e.seen && e.age_us <= config_.feedback_timeout_us) continue;
+    if (!m.empty()) m += ", ";
+    m += message_name(static_cast<GatewayMessage>(k));
+  }
+  return m;
+}
+
+std::uint32_t GatewayClient::feedback_age_us() const {
+  std::uint32_t age = 0;
+  for (std::size_t k = 0; k < static_cast<std::size_t>(GatewayMessage::kCommandEcho); ++k)
+    age = std::max(age, expected_[k].age_us);
+  return age;
 }
 
 std::vector<CanMessage> GatewayClient::process(std::uint32_t elapsed_us) {
-  feedback_age_us_ += elapsed_us;
+  for (std::size_t k = 0; k < static_cast<std::size_t>(GatewayMessage::kCommandEcho); ++k) {
+    Expected& e = expected_[k];
+    e.age_us += elapsed_us;
+    if (e.seen && e.age_us > config_.feedback_timeout_us) {
+      latch(MachineFault::kStaleFeedback,
+            std::string(message_name(static_cast<GatewayMessage>(k))) + " " + ms(e.age_us) +
+                " old, limit " + ms(config_.feedback_timeout_us));
+    }
+  }
+  if (enabled_ && !confirmed_) {
+    since_enable_us_ += elapsed_us;
+    if (since_enable_us_ > config_.enable_timeout_us) {
+      latch(MachineFault::kNotEnabled,
+            "no status reporting 'enabled' within " + ms(config_.enable_timeout_us) +
+                " of the enable request; the gateway reports '" + state_name(status_.state) + "'");
+    }
+  }
   since_command_us_ += elapsed_us;
-  if (has_status_ && feedback_age_us_ > config_.feedback_timeout_us)
-    latch(ClientFault::kStaleFeedback);
   if (since_command_us_ < config_.command_period_us) return {};
   since_command_us_ = 0;
   const double period_s = config_.command_period_us * 1e-6;
@@ -98,9 +199,11 @@ std::vector<CanMessage> GatewayClient::process(std::uint32_t elapsed_us) {
         static_cast<std::int8_t>(std::clamp(target, current - max_step, current + max_step));
     if (!enabled_ || handshake) sent_.drive[a] = 0;  // neutral at once when disabled or faulted
   }
+  previous_counter_ = sent_.counter;
   sent_.counter = static_cast<std::uint8_t>((sent_.counter + 1) & 0x0F);
   sent_.enable = enabled_;
-  sent_.stop = fault_ != ClientFault::kNone;
+  sent_.stop = fault_.code != MachineFault::kNone;
+  sent_any_ = true;
   const auto frames = encode_command(sent_, config_.addresses);
   return {frames.begin(), frames.end()};
 }

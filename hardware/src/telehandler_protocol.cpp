@@ -46,6 +46,28 @@ std::int32_t to_counts(std::optional<double> position) {
 
 }  // namespace
 
+const char* frame_error_name(FrameError error) {
+  switch (error) {
+    case FrameError::kWrongLength:
+      return "wrong length";
+    case FrameError::kBadCrc:
+      return "bad CRC";
+    case FrameError::kWrongFrameIndex:
+      return "wrong frame index";
+    case FrameError::kInvalidValue:
+      return "invalid value";
+    case FrameError::kUnknownMessage:
+      return "unknown message";
+    case FrameError::kWrongAddress:
+      return "wrong address";
+    case FrameError::kRepeatedCounter:
+      return "repeated sequence counter";
+    case FrameError::kStaleEcho:
+      return "stale command echo";
+  }
+  return "unknown error";
+}
+
 std::uint8_t frame_crc(std::uint32_t id, std::span<const std::uint8_t> first_seven) {
   std::array<std::uint8_t, 11> bytes{
       static_cast<std::uint8_t>(id & 0xFF), static_cast<std::uint8_t>((id >> 8) & 0xFF),

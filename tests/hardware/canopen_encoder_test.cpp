@@ -49,26 +49,76 @@ TEST(CanopenEncoder, BringsTheEncoderUpAndReadsPositions) {
 TEST(CanopenEncoder, SingleTurnWrapIsUnwrapped) {
   EncoderConfig c;  // 4096 counts per turn
   CanopenEncoder client(c);
-  bring_up(client, c.node_id, 4090);
+  bring_up(client, c.node_id, 4090);  // first reading in [-pi, pi): -6 counts
+  EXPECT_NEAR(*client.position(), -6 / c.counts_per_unit, 1e-12);
   for (std::uint32_t raw : {4095u, 3u, 10u})
     client.receive(CanopenEncoder::tpdo_position(c.node_id, raw));
   // 4090 -> 4095 (+5) -> 3 (+4, across the turn) -> 10 (+7): 16 counts on.
-  EXPECT_NEAR(*client.position(), (4090 + 16) / c.counts_per_unit, 1e-12);
+  EXPECT_NEAR(*client.position(), (-6 + 16) / c.counts_per_unit, 1e-12);
   for (std::uint32_t raw : {4000u, 10u})
     client.receive(CanopenEncoder::tpdo_position(c.node_id, raw));
-  EXPECT_NEAR(*client.position(), (4090 + 16) / c.counts_per_unit, 1e-12);  // -106 then +106
+  EXPECT_NEAR(*client.position(), (-6 + 16) / c.counts_per_unit, 1e-12);  // -106 then +106
+}
+
+TEST(CanopenEncoder, TheFirstSingleTurnReadingLiesInTheJointRange) {
+  // Every count of the turn, read first: the basket's URDF range [-pi, pi).
+  const EncoderConfig c = basket_encoder_config();
+  constexpr double kPi = 3.141592653589793;
+  for (std::uint32_t raw = 0; raw < 4096; ++raw) {
+    CanopenEncoder client(c);
+    bring_up(client, c.node_id, raw);
+    const double expected = (raw < 2048 ? raw : static_cast<double>(raw) - 4096) * 2 * kPi / 4096;
+    ASSERT_NEAR(*client.position(), expected, 1e-12) << raw;
+  }
+}
+
+TEST(CanopenEncoder, SingleTurnReadingsCrossTheTurnBoundaryBothWays) {
+  // Raw 0 is the basket at 0 rad: a basket swinging through 0 wraps the raw
+  // value between 0 and 4095 every time.
+  const EncoderConfig c = basket_encoder_config();
+  for (int direction : {+1, -1}) {
+    CanopenEncoder client(c);
+    const int start = -40 * direction;  // counts
+    bring_up(client, c.node_id, static_cast<std::uint32_t>((start + 4096) % 4096));
+    for (int k = 1; k <= 80; ++k) {
+      const int counts = start + direction * k;
+      client.receive(CanopenEncoder::tpdo_position(
+          c.node_id, static_cast<std::uint32_t>((counts + 4096) % 4096)));
+      ASSERT_NEAR(*client.position(), counts / c.counts_per_unit, 1e-12) << direction << " " << k;
+    }
+  }
 }
 
 TEST(CanopenEncoder, MultiTurnCounterWrapIsUnwrapped) {
-  EncoderConfig c;
-  c.node_id = 0x12;
-  c.single_turn = false;
-  c.counter_bits = 24;
-  c.counts_per_unit = 10000;  // counts per metre of cable
+  const EncoderConfig c = winch_encoder_config();  // 24 bits, 10000 counts per metre
   CanopenEncoder client(c);
-  bring_up(client, 0x12, 0xFFFFF0);
-  client.receive(CanopenEncoder::tpdo_position(0x12, 0x000010));  // +0x20 across 2^24
-  EXPECT_NEAR(*client.position(), (0xFFFFF0 + 0x20) / 10000.0, 1e-9);
+  bring_up(client, c.node_id, 0xFFFFF0);  // read as signed: -16 counts
+  EXPECT_NEAR(*client.position(), -16 / 10000.0, 1e-12);
+  client.receive(CanopenEncoder::tpdo_position(c.node_id, 0x000010));  // +0x20 across 2^24
+  EXPECT_NEAR(*client.position(), 16 / 10000.0, 1e-12);
+  CanopenEncoder high(c);
+  bring_up(high, c.node_id, 0x7FFFFF);  // the largest positive reading
+  EXPECT_NEAR(*high.position(), 0x7FFFFF / 10000.0, 1e-9);
+}
+
+TEST(CanopenEncoder, BadFramesOfOneMessageLatchAFault) {
+  const EncoderConfig c = basket_encoder_config();
+  CanopenEncoder client(c);
+  bring_up(client, c.node_id, 100);
+  CanMessage short_tpdo = CanopenEncoder::tpdo_position(c.node_id, 100);
+  short_tpdo.length = 3;
+  const CanMessage beyond_turn = CanopenEncoder::tpdo_position(c.node_id, 4096);
+  for (int i = 0; i < 4; ++i) {
+    client.receive(i % 2 ? short_tpdo : beyond_turn);
+    client.receive(CanopenEncoder::heartbeat(c.node_id, 0x05));  // another message: no reset
+  }
+  EXPECT_TRUE(client.operational());
+  client.receive(short_tpdo);
+  EXPECT_EQ(client.state(), CanopenEncoder::State::kFault);
+  EXPECT_EQ(client.problem(), "position rejected 5 times in a row, last: wrong length");
+  EXPECT_EQ(client.rejected_frames(), 5);
+  client.receive(CanopenEncoder::tpdo_position(c.node_id, 100));  // latched: no way back
+  EXPECT_FALSE(client.operational());
 }
 
 TEST(CanopenEncoder, SilenceIsStaleAndARebootReconfigures) {
@@ -82,6 +132,7 @@ TEST(CanopenEncoder, SilenceIsStaleAndARebootReconfigures) {
   }
   EXPECT_EQ(client.state(), CanopenEncoder::State::kStale);
   EXPECT_FALSE(client.operational());
+  EXPECT_EQ(client.problem(), "heartbeat 301 ms old, limit 300 ms");  // 1 ms + 30 x 10 ms
   // The encoder reboots: boot-up heartbeat -> configured again, resumes.
   bring_up(client, c.node_id, 200);
   EXPECT_EQ(client.reconfigurations(), 1);
@@ -94,6 +145,18 @@ TEST(CanopenEncoder, SilenceIsStaleAndARebootReconfigures) {
   }
   EXPECT_TRUE(went_stale);
   EXPECT_FALSE(client.operational());
+}
+
+TEST(CanopenEncoder, ARebootWhileOperationalIsNamed) {
+  EncoderConfig c;
+  CanopenEncoder client(c);
+  bring_up(client, c.node_id, 100);
+  EXPECT_EQ(client.problem(), "");
+  client.receive(CanopenEncoder::heartbeat(c.node_id, 0x00));
+  EXPECT_FALSE(client.operational());
+  EXPECT_EQ(client.problem(),
+            "rebooted: boot-up heartbeat while operational; configuring: SDO download of 0x1800 "
+            "sub 5 unanswered");
 }
 
 TEST(CanopenEncoder, ALostNmtStartIsSentAgain) {

@@ -16,10 +16,15 @@
 /// Lifecycle: wait for boot-up or a heartbeat, configure by SDO, send NMT
 /// start, then operational; a boot-up heartbeat while operational (the
 /// encoder rebooted) re-runs the configuration; a heartbeat or position older
-/// than the timeout is a fault (`stale`).
+/// than the timeout is a fault (`stale`); a heartbeat or position frame
+/// rejected (length, value out of range) `bad_frames_to_fault` times in a
+/// row, with no valid frame of the same message between, latches `kFault`.
+/// problem() says in words why the encoder is not operational.
 
+#include <array>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "telecosim/hardware/telehandler_protocol.hpp"
@@ -37,6 +42,11 @@ struct EncoderConfig {
   std::uint32_t counts_per_turn = 4096;
   int counter_bits = 32;
   double offset = 0;  ///< position at raw 0 [rad or m]
+  /// The first reading is placed in [first_reading_from, first_reading_from
+  /// + one counter period): the joint's range (the basket's URDF ±π; the
+  /// winch's counter read as signed), not [offset, offset + period).
+  double first_reading_from = -3.141592653589793;
+  int bad_frames_to_fault = 5;  ///< rejected frames of one message in a row that latch a fault
   std::uint16_t tpdo_period_ms = 10;
   std::uint32_t heartbeat_timeout_us = 300'000;
   std::uint32_t position_timeout_us = 100'000;
@@ -51,7 +61,7 @@ struct EncoderConfig {
 
 class CanopenEncoder {
  public:
-  enum class State { kWaitingForBoot, kConfiguring, kStarting, kOperational, kStale };
+  enum class State { kWaitingForBoot, kConfiguring, kStarting, kOperational, kStale, kFault };
 
   explicit CanopenEncoder(const EncoderConfig& config);
 
@@ -65,6 +75,10 @@ class CanopenEncoder {
   /// Unwrapped position [rad or m] (nullopt before the first value).
   [[nodiscard]] std::optional<double> position() const;
   [[nodiscard]] int reconfigurations() const { return configurations_ - 1; }
+  /// Why the encoder is not operational ("no boot-up or heartbeat",
+  /// "position 120 ms old, limit 100 ms", "rebooted: ..."); empty when it is.
+  [[nodiscard]] std::string problem() const;
+  [[nodiscard]] long rejected_frames() const { return rejected_; }
 
   // Frames a test or the virtual ECU uses to play the encoder's side.
   [[nodiscard]] static CanMessage heartbeat(std::uint8_t node, std::uint8_t state);
@@ -72,6 +86,9 @@ class CanopenEncoder {
 
  private:
   void start_configuration();
+  void go_stale(const char* what, std::uint32_t age_us, std::uint32_t limit_us);
+  /// @return false (and counts it) when `ok` is false for the message `k`.
+  bool check(bool ok, std::size_t k, FrameError error);
 
   EncoderConfig config_;
   State state_ = State::kWaitingForBoot;
@@ -85,6 +102,10 @@ class CanopenEncoder {
   std::uint32_t last_raw_ = 0;
   double unwrapped_counts_ = 0;
   int configurations_ = 0;
+  std::array<int, 2> bad_in_a_row_{};  ///< heartbeat, position
+  long rejected_ = 0;
+  std::string stale_reason_;
+  std::string reboot_;
 };
 
 }  // namespace telecosim::hardware

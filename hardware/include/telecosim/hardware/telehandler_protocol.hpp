@@ -70,7 +70,8 @@ struct Status {
   std::uint8_t stalled_mask = 0;
 };
 
-/// Why a frame was rejected (each is counted by the receivers).
+/// Why a frame was rejected (each is counted by the receivers). The codec
+/// finds the first six; the receivers the last two, which need history.
 enum class FrameError {
   kWrongLength,
   kBadCrc,
@@ -78,7 +79,12 @@ enum class FrameError {
   kInvalidValue,
   kUnknownMessage,
   kWrongAddress,
+  kRepeatedCounter,  ///< a position frame repeating its sequence counter
+  kStaleEcho,        ///< a status echoing neither of the last two command counters
 };
+
+/// "bad CRC", "wrong length", ... as the fault texts and docs say them.
+[[nodiscard]] const char* frame_error_name(FrameError error);
 
 /// Addresses on the bus.
 struct Addresses {
