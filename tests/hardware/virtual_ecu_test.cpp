@@ -11,15 +11,16 @@
 namespace telecosim::hardware {
 namespace {
 
-std::unique_ptr<plant::Twin> make_twin() {
+std::unique_ptr<plant::Twin> make_twin(double basket = 0.0) {
   return load_twin(TELECOSIM_TELEHANDLER_URDF, TELECOSIM_TELEHANDLER_PARAMETERS,
-                   {0.0, 0.3, 2.0, -0.3, 0.0, 0.0, 1.0});
+                   {0.0, 0.3, 2.0, -0.3, basket, 0.0, 1.0});
 }
 
 /// One host cycle of 10 ms in lockstep: commands, then SYNC, then feedback.
 struct Rig {
+  explicit Rig(double basket = 0.0) : ecu(make_twin(basket), ecu_config) {}
   VirtualEcuConfig ecu_config;
-  VirtualEcu ecu{make_twin(), ecu_config};
+  VirtualEcu ecu;
   TelehandlerHost host{TelehandlerHostConfig{}};
   GatewayClient& gateway = host.gateway();
   const CanopenEncoder& basket = host.basket();
@@ -68,9 +69,8 @@ TEST(VirtualEcu, LockstepMatchesTheTwinWithinTheProtocolResolution) {
       worst_gateway = std::max(worst_gateway,
                                std::abs(*rig.gateway.position(a) - direct->measured_position(a)));
     }
-    worst_encoder = std::max(
-        worst_encoder,
-        std::abs(std::remainder(*rig.basket.position() - direct->measured_position(4), 2 * M_PI)));
+    worst_encoder =
+        std::max(worst_encoder, std::abs(*rig.basket.position() - direct->measured_position(4)));
     worst_encoder =
         std::max(worst_encoder, std::abs(*rig.winch.position() - direct->measured_position(6)));
   }
@@ -82,6 +82,37 @@ TEST(VirtualEcu, LockstepMatchesTheTwinWithinTheProtocolResolution) {
   EXPECT_LT(worst_encoder, 1e-7);  // floating-point rounding of the count scaling
   // It really moved: about 0.4 x 0.08 rad/s x 1 s on the luff.
   EXPECT_GT(std::abs(direct->axis_position(1) - 0.3), 0.02);
+}
+
+TEST(VirtualEcu, TheBasketReadsWhereItStandsAnywhereInItsRangeAndAcrossTheTurn) {
+  // The basket's single-turn encoder wraps at 0 rad (raw 0); its URDF range
+  // is +-pi. A basket starting at -0.05 reads -0.05 (not 2 pi - 0.05), and
+  // a basket driven through 0 either way reads continuously.
+  constexpr double kQuantum = 2 * M_PI / 4096;
+  for (double start : {-3.14, -2.0, -0.75, -0.05, 0.0, 0.05, 1.0, 2.5, 3.14}) {
+    Rig rig(start);
+    rig.deliver(rig.ecu.boot());
+    for (int i = 0; i < 10; ++i) rig.cycle();
+    ASSERT_TRUE(rig.basket.operational()) << start;
+    EXPECT_NEAR(*rig.basket.position(), start, kQuantum / 2 + 1e-12) << start;
+  }
+  for (double direction : {+1.0, -1.0}) {
+    Rig rig(-0.05 * direction);
+    rig.deliver(rig.ecu.boot());
+    for (int i = 0; i < 10; ++i) rig.cycle();
+    ASSERT_TRUE(rig.gateway.request_enable(true));
+    rig.gateway.set_commands({0, 0, 0, 0, direction, 0, 0});
+    double lowest = 10, highest = -10;
+    for (int n = 0; n < 100; ++n) {
+      rig.cycle();
+      const double q = rig.ecu.twin().measured_position(4);
+      ASSERT_NEAR(*rig.basket.position(), q, 1e-7) << direction << " " << n;  // as above
+      lowest = std::min(lowest, q);
+      highest = std::max(highest, q);
+    }
+    EXPECT_LT(lowest, -0.04) << direction;  // it crossed 0 rad, where raw wraps 4095 <-> 0
+    EXPECT_GT(highest, 0.04) << direction;
+  }
 }
 
 TEST(VirtualEcu, NeutralWhenTheHostFallsSilent) {
