@@ -117,6 +117,11 @@ target_compile_definitions(virtual_ecu_test PRIVATE
   TELECOSIM_TELEHANDLER_URDF="${PROJECT_SOURCE_DIR}/plant/resources/telehandler.urdf"
   TELECOSIM_TELEHANDLER_PARAMETERS="${PROJECT_SOURCE_DIR}/plant/resources/telehandler.yaml")
 
+telecosim_add_test(conformance_test
+  SOURCES hardware/conformance_test.cpp
+  LINK_LIBRARIES telecosim::fmu_import
+  FMUS telehandler_can)
+
 telecosim_add_test(hil_test
   SOURCES hardware/hil_test.cpp
   LINK_LIBRARIES telecosim::master telecosim::hardware

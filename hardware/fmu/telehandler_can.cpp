@@ -236,22 +236,32 @@ class TelehandlerCan final : public Slave {
   }
 
   /// Lockstep: the ECU's answer to a SYNC ends with the winch encoder's
-  /// heartbeat, followed by its position when it is operational. It is this
-  /// cycle's answer when its status echoes the counter just sent; an older
-  /// one (late past a timeout) is taken in and waited past.
+  /// heartbeat, followed by its position when it is operational. A complete
+  /// answer is this cycle's when its status echoes the counter just sent,
+  /// when it carried no valid status, or when no earlier SYNC is still
+  /// unanswered; otherwise it is an earlier SYNC's, late past its time-out:
+  /// taken in and waited past.
   void note(const hw::CanMessage& m) {
     const std::uint8_t winch = hw::winch_encoder_config().node_id;
     bool complete = false;
-    if (!m.extended && m.id == 0x700u + winch && m.length >= 1) {
+    // A boot-up heartbeat (0x00) is not part of an answer: the encoder
+    // sends it once, unasked.
+    if (!m.extended && m.id == 0x700u + winch && m.length >= 1 && m.data[0] != 0x00) {
       awaiting_winch_position_ = m.data[0] == 0x05;
       complete = !awaiting_winch_position_;
     } else if (!m.extended && m.id == 0x180u + winch && awaiting_winch_position_) {
       awaiting_winch_position_ = false;
       complete = true;
     }
-    if (complete) {
-      answered_ = host_->gateway().status().echoed_counter == host_->gateway().sent_counter();
-      if (!answered_) ++late_answers_;
+    if (!complete) return;
+    const hw::GatewayClient& g = host_->gateway();
+    answered_ = g.status().echoed_counter == g.sent_counter() ||
+                g.statuses_received() == statuses_at_sync_ || unanswered_syncs_ <= 1;
+    if (answered_) {
+      unanswered_syncs_ = 0;
+    } else {
+      --unanswered_syncs_;
+      ++late_answers_;
     }
   }
 
@@ -266,6 +276,8 @@ class TelehandlerCan final : public Slave {
       sync.length = 0;
       answered_ = false;
       awaiting_winch_position_ = false;
+      statuses_at_sync_ = host_->gateway().statuses_received();
+      ++unanswered_syncs_;
       host_->sync_sent();
       send(sync);
       receive_until(start + seconds(real(kResponseTimeout)), [&] { return answered_; });
@@ -327,6 +339,8 @@ class TelehandlerCan final : public Slave {
   bool answered_ = false;
   long late_answers_ = 0;
   bool awaiting_winch_position_ = false;
+  long statuses_at_sync_ = 0;
+  long unanswered_syncs_ = 0;  ///< SYNCs sent whose answer has not come
 };
 
 Variable own(std::string name, fmi2ValueReference vr, VariableType type, Causality causality,

@@ -72,6 +72,7 @@ void GatewayClient::receive_status(const CanMessage& m) {
   const auto s = decode_status(m, config_.addresses, &error);
   if (!s) return reject(GatewayMessage::kStatus, error);
   status_ = *s;
+  ++statuses_;
   accept(GatewayMessage::kStatus);
   // The echo says whether the gateway takes our commands: while we drive,
   // it must be the counter just sent or the one before (a status may leave

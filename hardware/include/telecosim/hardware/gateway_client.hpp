@@ -88,6 +88,8 @@ class GatewayClient {
   /// Age of the oldest feedback message (status or positions).
   [[nodiscard]] std::uint32_t feedback_age_us() const;
   [[nodiscard]] long rejected_frames() const { return rejected_; }
+  /// Valid status frames received so far.
+  [[nodiscard]] long statuses_received() const { return statuses_; }
   /// The rolling counter of the last command frames (0..15).
   [[nodiscard]] std::uint8_t sent_counter() const { return sent_.counter; }
   /// The drive vector as sent in the last command frames.
@@ -121,6 +123,7 @@ class GatewayClient {
   FaultReport fault_;
   std::uint32_t since_command_us_ = 0;
   long rejected_ = 0;
+  long statuses_ = 0;
 };
 
 }  // namespace telecosim::hardware
