@@ -46,3 +46,7 @@ add_dependencies(identify_bench telehandler_twin_fmu)
 get_target_property(twin_fmu_file telehandler_twin_fmu FMU_FILE)
 target_compile_definitions(identify_bench PRIVATE TELECOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                   TELECOSIM_TELEHANDLER_TWIN_FMU="${twin_fmu_file}")
+
+add_executable(socketcand_lockstep_bench socketcand_lockstep_bench.cpp)
+target_link_libraries(socketcand_lockstep_bench PRIVATE telecosim::hardware)
+telecosim_warnings(socketcand_lockstep_bench)

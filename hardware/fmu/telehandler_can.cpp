@@ -131,7 +131,7 @@ class TelehandlerCan final : public Slave {
       if (Clock::now() > deadline) {
         throw std::runtime_error("no feedback on bus '" + string(kBus) + "' within " +
                                  std::to_string(real(kStartupTimeout)) +
-                                 " s (startup_timeout_s): " + host_->fault_text() +
+                                 " s (startup_timeout_s): " + fault_text() +
                                  "; is the machine (or telecosim ecu) on the bus?");
       }
       cycle();

@@ -111,12 +111,25 @@ void VirtualBus::relay(CanMessage m, int from_fd) {
   }
   const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   for (TcpClient& c : tcp_clients_) {
-    if (c.fd == from_fd) continue;
-    const std::string text = c.session.frame(m, t);
-    if (!text.empty()) send(c.fd, text.data(), text.size(), MSG_DONTWAIT | MSG_NOSIGNAL);
+    if (c.fd != from_fd) c.outgoing += c.session.frame(m, t);  // sent at the end of the pass
   }
   ++relayed_;
 }
+
+namespace {
+
+/// Acknowledge the client's segments at once: a client that leaves Nagle's
+/// algorithm on (python-can does) holds each small write until the previous
+/// one is acknowledged, and a delayed ACK (40 ms on Linux) would stall every
+/// lockstep cycle. Linux clears the flag as it goes: set it after each read.
+constexpr std::size_t kMaxTcpBacklog = 1 << 20;
+
+void quick_ack(int fd) {
+  const int yes = 1;
+  setsockopt(fd, IPPROTO_TCP, TCP_QUICKACK, &yes, sizeof yes);
+}
+
+}  // namespace
 
 void VirtualBus::serve_tcp_client(TcpClient& client, std::vector<int>& gone) {
   char buffer[1024];
@@ -125,8 +138,9 @@ void VirtualBus::serve_tcp_client(TcpClient& client, std::vector<int>& gone) {
     if (n == 0 || (errno != EAGAIN && errno != EWOULDBLOCK)) gone.push_back(client.fd);
     return;
   }
+  quick_ack(client.fd);
   SocketcandSession::Output out = client.session.receive(std::string_view(buffer, n));
-  if (!out.reply.empty()) send(client.fd, out.reply.data(), out.reply.size(), MSG_NOSIGNAL);
+  client.outgoing += out.reply;
   for (const CanMessage& m : out.frames) relay(m, client.fd);
 }
 
@@ -144,6 +158,7 @@ void VirtualBus::serve_once(int timeout_ms) {
     if (client >= 0) {
       const int yes = 1;  // frames go out at once (no Nagle delay)
       setsockopt(client, IPPROTO_TCP, TCP_NODELAY, &yes, sizeof yes);
+      quick_ack(client);
       const std::string hi = SocketcandSession::greeting();
       send(client, hi.data(), hi.size(), MSG_NOSIGNAL);
       tcp_clients_.push_back({client, {}});
@@ -159,15 +174,31 @@ void VirtualBus::serve_once(int timeout_ms) {
       }
       continue;
     }
-    can_frame frame{};
-    const ssize_t n = recv(fds[i].fd, &frame, sizeof frame, MSG_DONTWAIT);
-    if (n <= 0) {
-      if (n == 0 || (errno != EAGAIN && errno != EWOULDBLOCK)) gone.push_back(fds[i].fd);
-      continue;
+    // Everything this client has queued, so that a burst (an ECU's answer)
+    // leaves for the socketcand clients as one write.
+    for (;;) {
+      can_frame frame{};
+      const ssize_t n = recv(fds[i].fd, &frame, sizeof frame, MSG_DONTWAIT);
+      if (n <= 0) {
+        if (n == 0 || (errno != EAGAIN && errno != EWOULDBLOCK)) gone.push_back(fds[i].fd);
+        break;
+      }
+      if (n != static_cast<ssize_t>(sizeof frame) || frame.can_dlc > 8) continue;  // not a frame
+      relay(from_can_frame(frame), fds[i].fd);
     }
-    if (n != static_cast<ssize_t>(sizeof frame) || frame.can_dlc > 8) continue;  // not a frame
-    relay(from_can_frame(frame), fds[i].fd);
   }
+  for (TcpClient& c : tcp_clients_) {
+    if (c.outgoing.empty()) continue;
+    const ssize_t sent =
+        send(c.fd, c.outgoing.data(), c.outgoing.size(), MSG_DONTWAIT | MSG_NOSIGNAL);
+    if (sent > 0) c.outgoing.erase(0, static_cast<std::size_t>(sent));
+    // What the socket did not take goes with the next pass; a client that
+    // stops reading is dropped rather than buffered without bound.
+    if (sent < 0 && errno != EAGAIN && errno != EWOULDBLOCK) gone.push_back(c.fd);
+    if (c.outgoing.size() > kMaxTcpBacklog) gone.push_back(c.fd);
+  }
+  std::sort(gone.begin(), gone.end());
+  gone.erase(std::unique(gone.begin(), gone.end()), gone.end());
   for (int fd : gone) {
     close(fd);
     clients_.erase(std::remove(clients_.begin(), clients_.end(), fd), clients_.end());

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "telecosim/hardware/socketcand.hpp"
@@ -57,6 +58,7 @@ class VirtualBus {
   struct TcpClient {
     int fd;
     SocketcandSession session;
+    std::string outgoing;  ///< replies and frames of this pass, written at its end
   };
   int tcp_listener_ = -1;
   std::uint16_t tcp_port_ = 0;
