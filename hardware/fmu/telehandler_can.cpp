@@ -328,7 +328,9 @@ class TelehandlerCan final : public Slave {
     set_boolean(kCommOk, host_->comm_ok());
     set_boolean(kEnabled, host_->gateway().enabled());
     integer(kFaultCode) = static_cast<int>(host_->fault());
-    integer(kRejected) = static_cast<int>(host_->gateway().rejected_frames());
+    integer(kRejected) =
+        static_cast<int>(host_->gateway().rejected_frames() + host_->basket().rejected_frames() +
+                         host_->winch().rejected_frames());
     real(kFeedbackAge) = host_->gateway().feedback_age_us() * 1e-6;
   }
 
@@ -370,9 +372,9 @@ std::vector<Variable> variables() {
                   "4 basket encoder, 5 winch encoder, 6 gateway not enabled "
                   "(docs/can-protocol.md)"));
   v.push_back(own("rejected_frames", kRejected, VariableType::kInteger, out, {}, "",
-                  "gateway frames rejected (CRC, counter, value, length)"));
+                  "frames rejected (CRC, counter, echo, value, length), gateway and encoders"));
   v.push_back(real_output("feedback_age_s", kFeedbackAge, "s",
-                          "time since the last complete gateway feedback"));
+                          "age of the oldest gateway feedback message (status, positions)"));
   v.push_back(string_parameter(
       "bus", kBus, "can0",
       "can0 (SocketCAN), unix:PATH (telecosim vbus) or socketcand://HOST:PORT/BUS"));

@@ -431,7 +431,12 @@ TEST(DocumentEcu, BringUpAndTheStepScenarioFollowTheDocument) {
       for (std::int8_t d : c.drive) EXPECT_EQ(d, 0);
       EXPECT_FALSE(c.stop);
     }
-    EXPECT_EQ(first_enable, cycles.size() - 1);  // the last cycle before t = 0
+    // The documented start-up: boot-ups (answered in cycle 1), SDO in cycle
+    // 2, NMT start in cycle 3 (operational in its answer), the enable at
+    // rest in cycle 4, answered "enabled": t = 0 after 4 SYNCs.
+    EXPECT_EQ(ecu.syncs(), 4);
+    EXPECT_EQ(first_enable, 3u);
+    EXPECT_EQ(cycles.size(), 4u);
     EXPECT_EQ(cycles.back().sync, ecu.syncs() - 1);
     EXPECT_EQ(ecu.first_enabled_sync(), ecu.syncs());  // answered "enabled" to its SYNC
   }

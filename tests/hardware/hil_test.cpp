@@ -119,7 +119,9 @@ std::string scenario(const TempDir& dir, const std::string& name, const std::str
   replace("variables: [", "variables: [plant.fault, ");
   if (!bus.empty()) {
     replace("\"unix:/tmp/telecosim-vbus.sock\"", "\"" + bus + "\"");
-    replace("command_period_s: 0.01}", "command_period_s: 0.01, response_timeout_s: 0.05}");
+    // The default response_timeout_s (0.5 s): two answers in a row that late
+    // latch a fault, and an ASan ECU on a loaded machine must not be one.
+    replace("command_period_s: 0.01}", "command_period_s: 0.01, response_timeout_s: 0.5}");
   }
   return dir.write(name + ".yaml", s).string();
 }
@@ -319,7 +321,11 @@ TEST(HardwareInTheLoop, AKilledEcuFaultsCommandsNeutralAndKeepsTheResults) {
   listen.join();
   std::stringstream output;
   output << std::ifstream(log).rdbuf();
-  EXPECT_NE(output.str().find("fault_code 1"), std::string::npos) << output.str();  // stale
+  EXPECT_NE(output.str().find("machine fault, neutral sent: stale feedback (no answer from the "
+                              "gateway to 2 SYNCs in a row, 500 ms each (response_timeout_s)) "
+                              "[fault_code 1]"),
+            std::string::npos)
+      << output.str();
   const master::CsvTable t = master::read_csv(csv);  // whole rows only
   EXPECT_GT(t.rows(), 50u);
 

@@ -74,6 +74,25 @@ TEST(CommandFrames, EncodeAsDocumented) {
   EXPECT_FALSE(back.stop);
 }
 
+TEST(CommandFrames, TheDocumentsWorkedExamplesByteForByte) {
+  // docs/can-protocol.md, "Worked example": computed by hand (a bitwise
+  // CRC in Python) over the 29-bit identifier without the EFF flag.
+  Command c;
+  c.drive = {64, 0, 0, 0, 0, 0, 0};
+  c.counter = 5;
+  c.enable = true;
+  const auto frames = encode_command(c, {});
+  const std::array<std::uint8_t, 8> frame0{0x15, 0x40, 0, 0, 0, 0, 0, 0x08};
+  const std::array<std::uint8_t, 8> frame1{0x55, 0x00, 0x80, 0x80, 0x80, 0x80, 0x80, 0xBF};
+  EXPECT_EQ(frames[0].data, frame0);
+  EXPECT_EQ(frames[1].data, frame1);
+  Status s;
+  s.state = MachineState::kReady;
+  s.echoed_counter = 5;
+  const std::array<std::uint8_t, 8> status{0x01, 0x00, 0x05, 0x00, 0x00, 0xFF, 0xFF, 0x4C};
+  EXPECT_EQ(encode_status(s, {}).data, status);
+}
+
 TEST(CommandFrames, EveryMalformedClassIsRejected) {
   Command c;
   const auto good = encode_command(c, {})[0];
