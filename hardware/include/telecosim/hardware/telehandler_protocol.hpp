@@ -9,8 +9,8 @@
 ///           bits 6-7 frame index (0 or 1)
 ///   bytes 1-6: int8 drive values, +-127 = +-100 % valve, -128 = not sent
 ///              frame 0: slew luff extension fork basket crane; frame 1: winch
-///   byte 7: CRC-8/SAE-J1850 over the identifier (4 bytes, little endian)
-///           and bytes 0-6
+///   byte 7: CRC-8/SAE-J1850 over the 29-bit identifier (no EFF flag; 4
+///           bytes, little endian) and bytes 0-6
 /// Status (gateway -> all, every 20 ms): PGN 0xFF10, priority 3:
 ///   byte 0 machine state, 1 fault code, 2 echoed command counter,
 ///   3 saturated bit mask (bit i = axis i), 4 stalled bit mask,
@@ -18,7 +18,7 @@
 /// Positions (gateway -> all, every 20 ms): PGN 0xFF11 (slew, luff),
 ///   0xFF12 (extension, fork), 0xFF13 (crane): two signed 24-bit little-endian
 ///   values in units of 1e-5 rad or 1e-5 m (0x800000 = not available),
-///   byte 6 sequence counter, byte 7 CRC.
+///   byte 6 the message's own sequence counter, byte 7 CRC.
 
 #include <array>
 #include <cstdint>
