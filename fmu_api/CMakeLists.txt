@@ -28,6 +28,7 @@ telecosim_warnings(telecosim_describe_main)
 add_library(telecosim_fmu_import STATIC
   src/fmu_import/error.cpp
   src/fmu_import/model_description.cpp
+  src/fmu_import/archive.cpp
   src/fmu_import/fmu.cpp
   src/fmu_import/instance.cpp)
 add_library(telecosim::fmu_import ALIAS telecosim_fmu_import)

@@ -22,10 +22,14 @@ add_library(telecosim_master STATIC
   src/single_fmu.cpp
   src/statistics.cpp
   src/cluster.cpp
-  src/trial_engine.cpp)
+  src/trial_engine.cpp
+  src/ssp_xml.cpp
+  src/ssp_read.cpp
+  src/ssp_write.cpp)
 add_library(telecosim::master ALIAS telecosim_master)
 target_include_directories(telecosim_master PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(telecosim_master PUBLIC telecosim::fmu_import PRIVATE yaml-cpp Boost::headers)
+target_link_libraries(telecosim_master PUBLIC telecosim::fmu_import PRIVATE yaml-cpp Boost::headers
+                                                                         pugixml::static)
 if(TELECOSIM_WITH_MPI)
   target_link_libraries(telecosim_master PRIVATE MPI::MPI_C)
   # The C API only: Open MPI's C++ bindings would need libmpi_cxx.

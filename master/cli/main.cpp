@@ -24,6 +24,7 @@
 #include "telecosim/master/frequency_response.hpp"
 #include "telecosim/master/metrics.hpp"
 #include "telecosim/master/single_fmu.hpp"
+#include "telecosim/master/ssp.hpp"
 #include "telecosim/master/system.hpp"
 #include "tune_command.hpp"
 
@@ -123,14 +124,9 @@ void write_metrics_csv(const fs::path& file,
 int run_config(const std::string& path, const std::vector<std::string>& sets,
                std::optional<double> stop_time, const std::string& output,
                std::optional<double> real_time, bool validate_only) {
-  Config config = load_config(path);
+  std::unique_ptr<SspPackage> package;  // an .ssp's files, for as long as the run
+  Config config = load_system_description(path, package, stop_time);
   for (const std::string& s : sets) apply_override(config, s);
-  if (stop_time) {
-    config.stop_time = from_seconds(*stop_time);
-    if (config.stop_time <= config.start_time) {
-      throw std::invalid_argument("--stop-time must be after the start time");
-    }
-  }
   if (!output.empty()) config.record.file = fs::absolute(output);
   if (config.record.file.empty())
     config.record.file = fs::absolute(config.file.stem().string() + ".csv");
@@ -182,7 +178,25 @@ int run_config(const std::string& path, const std::vector<std::string>& sets,
   return 0;
 }
 
+/// An .ssp system: its components, parameters, connections and experiment.
+int inspect_ssp(const std::string& path) {
+  std::unique_ptr<SspPackage> package;
+  const Config c = load_system_description(path, package);
+  std::printf("%s: SSP system, %zu components, %zu connections, t = %g .. %g s, step %g s\n",
+              path.c_str(), c.components.size(), c.connections.size(), to_seconds(c.start_time),
+              to_seconds(c.stop_time), to_seconds(c.step_size));
+  for (const ComponentConfig& comp : c.components) {
+    std::printf("  %s: %s\n", comp.name.c_str(), comp.fmu.filename().c_str());
+    for (const ParameterValue& p : comp.parameters)
+      std::printf("    %s = %s  (%s)\n", p.name.c_str(), p.text.c_str(), p.origin.str().c_str());
+  }
+  for (const ConnectionConfig& k : c.connections)
+    std::printf("  %s -> %s\n", k.from.c_str(), k.to.c_str());
+  return 0;
+}
+
 int inspect(const std::string& path) {
+  if (fs::path(path).extension() == ".ssp") return inspect_ssp(path);
   const auto fmu = telecosim::fmu_import::Fmu::load(path);
   const auto& md = fmu->description();
   const auto& cs = md.co_simulation;
@@ -217,7 +231,7 @@ int main(int argc, char** argv) {
   std::string output;
   std::optional<double> real_time;
   auto* run_cmd = app.add_subcommand("run", "run a YAML-configured co-simulation (docs/config.md)");
-  run_cmd->add_option("config", config_path, "the YAML config")
+  run_cmd->add_option("config", config_path, "the YAML config or an .ssp system")
       ->required()
       ->check(CLI::ExistingFile);
   run_cmd->add_option("--set", sets, "override a parameter: component.variable=value (repeatable)");
@@ -232,11 +246,24 @@ int main(int argc, char** argv) {
   std::string validate_path;
   auto* validate_cmd =
       app.add_subcommand("validate", "check a config and its FMUs without running");
-  validate_cmd->add_option("config", validate_path, "the YAML config")->required();
+  validate_cmd->add_option("config", validate_path, "the YAML config or an .ssp system")
+      ->required();
+
+  std::string export_config, export_output;
+  std::vector<std::string> export_sets;
+  auto* export_cmd = app.add_subcommand(
+      "export-ssp", "write a config as an SSP 1.0 archive for other co-simulation tools");
+  export_cmd->add_option("config", export_config, "the YAML config")
+      ->required()
+      ->check(CLI::ExistingFile);
+  export_cmd->add_option("-o,--output", export_output, "the .ssp to write")->required();
+  export_cmd->add_option("--set", export_sets,
+                         "override a parameter first: component.variable=value (repeatable)");
 
   std::string fmu_path;
-  auto* inspect_cmd = app.add_subcommand("inspect", "list an FMU's variables and capabilities");
-  inspect_cmd->add_option("fmu", fmu_path, ".fmu file or unpacked directory")->required();
+  auto* inspect_cmd = app.add_subcommand(
+      "inspect", "list an FMU's variables and capabilities, or an .ssp system's contents");
+  inspect_cmd->add_option("fmu", fmu_path, ".fmu file, unpacked directory or .ssp")->required();
 
   SingleFmuRun single;
   double single_start = 0, single_stop = 1, single_step = 0.01;
@@ -410,6 +437,14 @@ int main(int argc, char** argv) {
       return run_config(config_path, sets, stop_time, output, real_time, false);
     }
     if (*validate_cmd) return run_config(validate_path, {}, {}, "", {}, true);
+    if (*export_cmd) {
+      Config config = load_config(export_config);
+      for (const std::string& s : export_sets) apply_override(config, s);
+      write_ssp(config, export_output);
+      std::printf("%s: %zu components, %zu connection patterns -> %s\n", export_config.c_str(),
+                  config.components.size(), config.connections.size(), export_output.c_str());
+      return 0;
+    }
     if (*vbus_cmd) {
       telecosim::hardware::VirtualBus bus(vbus_path, vbus_faults);
       if (vbus_socketcand_port >= 0) {

@@ -181,7 +181,7 @@ TEST_F(DamagedFmu, XmlBreakingTheRules) {
 
 TEST_F(DamagedFmu, EntryEscapingTheDirectory) {
   expect_load_error(zip("f.fmu", {{"modelDescription.xml", xml_}}, {{"../../evil.txt", "x"}}),
-                    "entry '../../evil.txt' would be written outside the FMU");
+                    "entry '../../evil.txt' would be written outside the directory it unpacks to");
   EXPECT_FALSE(fs::exists(work_ / "evil.txt"));
 }
 

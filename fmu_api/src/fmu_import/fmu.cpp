@@ -1,89 +1,19 @@
 #include "telecosim/fmu_import/fmu.hpp"
 
 #include <dlfcn.h>
-#include <zip.h>
 
 #include <cstdlib>
 #include <fstream>
 #include <memory>
 #include <system_error>
 
+#include "telecosim/fmu_import/archive.hpp"
 #include "telecosim/fmu_import/error.hpp"
 
 namespace telecosim::fmu_import {
 namespace {
 
 namespace fs = std::filesystem;
-
-/// Largest total unpacked size accepted (a guard against zip bombs).
-constexpr std::uint64_t kMaxUnpackedBytes = 4ull << 30;
-
-fs::path make_private_directory(const fs::path& root) {
-  std::string pattern = (root / "telecosim-fmu-XXXXXX").string();
-  if (mkdtemp(pattern.data()) == nullptr) {
-    throw FmuError("cannot create a temporary directory in " + root.string() + ": " +
-                   std::generic_category().message(errno));
-  }
-  return pattern;
-}
-
-/// True if an archive entry name stays inside the extraction directory.
-bool is_safe_entry(std::string_view name) {
-  if (name.empty() || name.front() == '/' || name.find('\\') != std::string_view::npos) {
-    return false;
-  }
-  for (const fs::path& part : fs::path(name)) {
-    if (part == "..") return false;
-  }
-  return true;
-}
-
-void unzip(const fs::path& archive, const fs::path& into) {
-  int error = 0;
-  zip_t* zip = zip_open(archive.c_str(), ZIP_RDONLY, &error);
-  if (zip == nullptr) {
-    zip_error_t ze;
-    zip_error_init_with_code(&ze, error);
-    const std::string why = zip_error_strerror(&ze);
-    zip_error_fini(&ze);
-    throw FmuError(archive.string() + ": not a readable zip archive (" + why + ")");
-  }
-  std::unique_ptr<zip_t, decltype(&zip_discard)> guard(zip, &zip_discard);
-  const zip_int64_t entries = zip_get_num_entries(zip, 0);
-  std::uint64_t total = 0;
-  std::vector<char> buffer(1 << 16);
-  for (zip_int64_t i = 0; i < entries; ++i) {
-    zip_stat_t st;
-    if (zip_stat_index(zip, static_cast<zip_uint64_t>(i), 0, &st) != 0) {
-      throw FmuError(archive.string() + ": cannot read entry " + std::to_string(i));
-    }
-    const std::string name = st.name;
-    if (!is_safe_entry(name)) {
-      throw FmuError(archive.string() + ": entry '" + name + "' would be written outside the FMU");
-    }
-    total += st.size;
-    if (total > kMaxUnpackedBytes)
-      throw FmuError(archive.string() + ": unpacks to more than 4 GiB");
-    const fs::path target = into / name;
-    if (name.back() == '/') {
-      fs::create_directories(target);
-      continue;
-    }
-    fs::create_directories(target.parent_path());
-    std::unique_ptr<zip_file_t, decltype(&zip_fclose)> file(
-        zip_fopen_index(zip, static_cast<zip_uint64_t>(i), 0), &zip_fclose);
-    if (!file) throw FmuError(archive.string() + ": cannot open entry '" + name + "'");
-    std::ofstream out(target, std::ios::binary);
-    zip_int64_t n = 0;
-    while ((n = zip_fread(file.get(), buffer.data(), buffer.size())) > 0) {
-      out.write(buffer.data(), n);
-    }
-    if (n < 0 || !out) {
-      throw FmuError(archive.string() + ": cannot extract entry '" + name + "' to " +
-                     target.string());
-    }
-  }
-}
 
 template <typename F>
 void resolve(void* library, const fs::path& binary, const char* symbol, F*& slot) {
@@ -107,7 +37,7 @@ std::shared_ptr<const Fmu> Fmu::load(const fs::path& path, const LoadOptions& op
   } else if (fs::is_regular_file(path, ec)) {
     const fs::path root =
         options.unpack_root.empty() ? fs::temp_directory_path() : options.unpack_root;
-    fmu->unpacked_ = make_private_directory(root);
+    fmu->unpacked_ = make_private_directory(root, "telecosim-fmu");
     fmu->root_ = fmu->unpacked_;
     unzip(path, fmu->root_);
   } else {
