@@ -72,6 +72,13 @@ telecosim_add_test(tuning_test
   LINK_LIBRARIES telecosim::commissioning
   FMUS first_order_lag joint_controller reference)
 
+telecosim_add_test(ssp_test
+  SOURCES master/ssp_test.cpp
+  LINK_LIBRARIES telecosim::master
+  FMUS first_order_lag joint_controller reference telehandler_twin telehandler_can)
+target_compile_definitions(ssp_test PRIVATE
+  TELECOSIM_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+
 telecosim_add_test(cli_test
   SOURCES master/cli_test.cpp
   LINK_LIBRARIES telecosim::master

@@ -256,6 +256,9 @@ void write_ssp(const Config& config, const fs::path& ssp) {
       pugi::xml_node n = connections.append_child("ssd:Connection");
       split(k.from, "startElement", "startConnector", n);
       split(k.to, "endElement", "endConnector", n);
+      // Our master passes values as they are: where the units differ, say
+      // so, rather than let another tool convert (or refuse).
+      if (k.from.unit != k.to.unit) n.append_attribute("suppressUnitConversion") = "true";
     }
   }
 

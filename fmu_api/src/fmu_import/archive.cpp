@@ -130,9 +130,18 @@ void write_zip(const fs::path& archive,
   for (const auto& [name, file] : entries) {
     zip_source_t* source = zip_source_file(zip, file.c_str(), 0, -1);
     if (source == nullptr) fail("cannot read " + file.string());
-    if (zip_file_add(zip, name.c_str(), source, ZIP_FL_ENC_UTF_8) < 0) {
+    const zip_int64_t index = zip_file_add(zip, name.c_str(), source, ZIP_FL_ENC_UTF_8);
+    if (index < 0) {
       zip_source_free(source);
       fail("cannot add entry '" + name + "'");
+    }
+    // Archives inside (FMUs) are compressed already: store them as they are.
+    const bool archive_inside = fs::path(name).extension() == ".fmu" ||
+                                fs::path(name).extension() == ".ssp" ||
+                                fs::path(name).extension() == ".zip";
+    if (archive_inside &&
+        zip_set_file_compression(zip, static_cast<zip_uint64_t>(index), ZIP_CM_STORE, 0) != 0) {
+      fail("cannot store entry '" + name + "'");
     }
   }
   if (zip_close(zip) != 0) fail("cannot write the archive");
