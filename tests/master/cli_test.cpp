@@ -113,6 +113,28 @@ TEST(Cli, CtrlCLeavesAValidCsvWithEveryCompletedStep) {
   for (std::size_t k = 0; k < steps.size(); ++k) ASSERT_EQ(steps[k], static_cast<double>(k));
 }
 
+TEST(Cli, ExportsAnSspAndRunsItWithTheSameResults) {
+  TempDir dir;
+  const auto config = dir.write("c.yaml", lag_config(1.0));
+  const std::string ssp = (dir.path() / "lag.ssp").string();
+  Result r = telecosim({"export-ssp", config.string(), "-o", ssp, "--set", "a.tau_s=0.25"}, dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = telecosim({"inspect", ssp}, dir);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("SSP system, 1 components, 0 connections, t = 0 .. 1 s"));
+  EXPECT_THAT(r.output, HasSubstr("tau_s = 0.25  (" + ssp + "/resources/a.ssv:"));
+  r = telecosim({"validate", ssp}, dir);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  // The record file of the annotation, relative to the .ssp: r.csv next to it.
+  r = telecosim({"run", ssp, "--stop-time", "0.5"}, dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const CsvTable t = read_csv(dir.path() / "r.csv");
+  EXPECT_EQ(t.rows(), 501u);
+  EXPECT_NEAR(t.column("a.y").back(), 1 - std::exp(-0.5 / 0.25), 1e-12);  // the exported --set
+  r = telecosim({"run", (dir.path() / "missing.ssp").string()}, dir);
+  EXPECT_NE(r.exit_code, 0);
+}
+
 TEST(Cli, InspectListsVariables) {
   TempDir dir;
   const Result r = telecosim({"inspect", TELECOSIM_FIRST_ORDER_LAG_FMU}, dir);
