@@ -53,7 +53,10 @@ CsvTable read_csv(const std::filesystem::path& file) {
                                  (k < table.names.size() ? table.names[k] : std::to_string(k + 1)) +
                                  "': '" + cell + "' is not a number");
       }
-      if (k >= table.columns.size()) break;
+      if (k >= table.columns.size()) {
+        throw std::runtime_error(file.string() + ":" + std::to_string(number) + ": more than the " +
+                                 std::to_string(table.columns.size()) + " values of the header");
+      }
       table.columns[k++].push_back(v);
     }
     if (k != table.columns.size()) {

@@ -11,6 +11,37 @@
 
 namespace telecosim::master {
 
+namespace {
+
+/// An inputs table the interpolation can use: a time column, at least one
+/// row, finite values, strictly increasing times. @throws naming file, line
+/// and column.
+void check_inputs(const CsvTable& table, const std::filesystem::path& file) {
+  const auto time = std::find(table.names.begin(), table.names.end(), "time");
+  if (time == table.names.end())
+    throw std::invalid_argument(file.string() + ":1: no 'time' column" +
+                                did_you_mean("time", table.names));
+  if (table.rows() == 0)
+    throw std::invalid_argument(file.string() + ": no data rows after the header");
+  const std::size_t t = static_cast<std::size_t>(time - table.names.begin());
+  for (std::size_t c = 0; c < table.columns.size(); ++c) {
+    for (std::size_t r = 0; r < table.rows(); ++r) {
+      if (!std::isfinite(table.columns[c][r])) {
+        throw std::invalid_argument(file.string() + ":" + std::to_string(table.lines[r]) +
+                                    ": column '" + table.names[c] + "' is not a finite number");
+      }
+      if (c == t && r > 0 && table.columns[c][r] <= table.columns[c][r - 1]) {
+        throw std::invalid_argument(file.string() + ":" + std::to_string(table.lines[r]) +
+                                    ": time " + std::to_string(table.columns[c][r]) +
+                                    " s does not come after the previous row's " +
+                                    std::to_string(table.columns[c][r - 1]) + " s");
+      }
+    }
+  }
+}
+
+}  // namespace
+
 std::int64_t simulate_single(const SingleFmuRun& run) {
   using fmu_import::Instance;
   const auto fmu = fmu_import::Fmu::load(run.fmu);
@@ -25,6 +56,7 @@ std::int64_t simulate_single(const SingleFmuRun& run) {
   std::vector<std::pair<fmi2ValueReference, std::size_t>> inputs;  // vr, column
   if (!run.inputs.empty()) {
     table = read_csv(run.inputs);
+    check_inputs(table, run.inputs);
     const std::size_t time = table.index("time");
     for (std::size_t c = 0; c < table.names.size(); ++c) {
       if (c == time) continue;

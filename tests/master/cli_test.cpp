@@ -146,7 +146,7 @@ TEST(Cli, InspectListsVariables) {
 
 TEST(Cli, SimulatesOneFmuFromAnInputCsv) {
   TempDir dir;
-  const auto inputs = dir.write("in.csv", "time,u\n0,0\n1,0\n1,2\n3,2\n");
+  const auto inputs = dir.write("in.csv", "time,u\n0,0\n1,2\n3,2\n");
   const auto out = dir.path() / "sim.csv";
   const Result r = telecosim(
       {"simulate", TELECOSIM_FIRST_ORDER_LAG_FMU, "--inputs", inputs.string(), "--hold",
@@ -162,6 +162,29 @@ TEST(Cli, SimulatesOneFmuFromAnInputCsv) {
   EXPECT_EQ(e.exit_code, 1);
   EXPECT_THAT(e.output,
               HasSubstr("column 'uu' is not a Real input of FirstOrderLag (did you mean 'u'?)"));
+}
+
+TEST(Cli, BadInputsCsvsAreNamedByFileLineAndColumn) {
+  TempDir dir;
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"time,u\n", "in.csv: no data rows after the header"},  // crashed before
+      {"time,u\n0,0\n1,x\n", "in.csv:3: column 'u': 'x' is not a number"},
+      {"time,u\n0,0\n1\n", "in.csv:3: expected 2 values"},
+      {"time,u\n0,0\n1,2,3\n", "in.csv:3: more than the 2 values of the header"},
+      {"time,u\n0,0\n1,nan\n", "in.csv:3: column 'u' is not a finite number"},
+      {"time,u\n0,0\n2,1\n1,1\n",
+       "in.csv:4: time 1.000000 s does not come after the previous row's 2.000000 s"},
+      {"time,u\n0,0\n0,1\n", "in.csv:3: time 0.000000 s does not come after"},
+      {"t,u\n0,0\n", "in.csv:1: no 'time' column"},
+  };
+  for (const auto& [text, message] : cases) {
+    const auto inputs = dir.write("in.csv", text);
+    const Result r = telecosim({"simulate", TELECOSIM_FIRST_ORDER_LAG_FMU, "--inputs",
+                                inputs.string(), "--stop-time", "1"},
+                               dir);
+    EXPECT_EQ(r.exit_code, 1) << text << r.output;
+    EXPECT_THAT(r.output, HasSubstr(message)) << text;
+  }
 }
 
 TEST(Cli, MetricsVerbReadsAResultsFile) {
