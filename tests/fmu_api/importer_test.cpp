@@ -185,6 +185,53 @@ TEST_F(DamagedFmu, EntryEscapingTheDirectory) {
   EXPECT_FALSE(fs::exists(work_ / "evil.txt"));
 }
 
+TEST_F(DamagedFmu, TruncatedOrForeignBinariesAreRefusedBeforeDlopen) {
+  std::ifstream in(so_, std::ios::binary);
+  const std::string so((std::istreambuf_iterator<char>(in)), {});
+  const std::string entry = "binaries/linux64/c_oscillator.so";
+  std::string class32 = so;
+  class32[4] = 1;  // EI_CLASS = ELFCLASS32
+  std::string executable = so;
+  executable[16] = 2;  // e_type = ET_EXEC
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {so.substr(0, so.size() / 2), "truncated: "},  // mapped, this faulted (SIGBUS)
+      {so.substr(0, 40), "40 bytes, no ELF header"},
+      {"#!/bin/sh\necho not a library\n" + std::string(64, ' '), "no ELF signature"},
+      {class32, "not 64-bit little-endian ELF"},
+      {executable, "not a shared object"},
+  };
+  int n = 0;
+  for (const auto& [bytes, why] : cases) {
+    expect_load_error(zip("bin" + std::to_string(n++) + ".fmu", {{"modelDescription.xml", xml_}},
+                          {{entry, bytes}}),
+                      entry + " is not a shared library for this platform (" + why);
+  }
+}
+
+TEST_F(DamagedFmu, AModelIdentifierThatIsNotACIdentifierIsRefused) {
+  std::ifstream in(xml_);
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  const std::string from = "modelIdentifier=\"c_oscillator\"";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(), "modelIdentifier=\"../../../tmp/evil\"");
+  expect_load_error(
+      zip("id.fmu", {{"binaries/linux64/c_oscillator.so", so_}}, {{"modelDescription.xml", text}}),
+      "CoSimulation modelIdentifier '../../../tmp/evil' is not a C identifier");
+}
+
+TEST_F(DamagedFmu, ADirectoryFmuWhoseBinaryLeadsOutsideIsRefused) {
+  const fs::path dir = work_ / "linked";
+  fs::create_directories(dir / "binaries" / "linux64");
+  fs::copy_file(xml_, dir / "modelDescription.xml");
+  fs::create_symlink(so_, dir / "binaries" / "linux64" / "c_oscillator.so");
+  try {
+    (void)Fmu::load(dir);
+    ADD_FAILURE() << "loaded";
+  } catch (const FmuError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("binaries/linux64/c_oscillator.so leads outside the FMU"));
+  }
+}
+
 TEST_F(DamagedFmu, NotAZipAtAll) {
   const fs::path junk = work_ / "junk.fmu";
   std::ofstream(junk) << "this is not a zip archive";

@@ -1,8 +1,11 @@
 #include "telecosim/fmu_import/fmu.hpp"
 
 #include <dlfcn.h>
+#include <elf.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <memory>
 #include <system_error>
@@ -14,6 +17,49 @@ namespace telecosim::fmu_import {
 namespace {
 
 namespace fs = std::filesystem;
+
+/// Refuse, before dlopen maps it, a binary that is not a complete shared
+/// library for this platform: mapping a truncated one faults (SIGBUS) on
+/// the first page past its end.
+void check_shared_library(const fs::path& binary, const fs::path& fmu, const std::string& entry) {
+#if defined(__x86_64__)
+  constexpr Elf64_Half kMachine = EM_X86_64;
+#elif defined(__aarch64__)
+  constexpr Elf64_Half kMachine = EM_AARCH64;
+#endif
+  auto fail = [&](const std::string& why) {
+    throw FmuError(fmu.string() + ": " + entry + " is not a shared library for this platform (" +
+                   why + ")");
+  };
+  std::ifstream in(binary, std::ios::binary);
+  std::error_code ec;
+  const std::uintmax_t size = fs::file_size(binary, ec);
+  Elf64_Ehdr h{};
+  if (!in.read(reinterpret_cast<char*>(&h), sizeof h))
+    fail(std::to_string(size) + " bytes, no ELF header");
+  if (std::memcmp(h.e_ident, ELFMAG, SELFMAG) != 0) fail("no ELF signature");
+  if (h.e_ident[EI_CLASS] != ELFCLASS64 || h.e_ident[EI_DATA] != ELFDATA2LSB)
+    fail("not 64-bit little-endian ELF");
+  if (h.e_machine != kMachine) fail("built for machine " + std::to_string(h.e_machine));
+  if (h.e_type != ET_DYN) fail("not a shared object");
+  if (h.e_phentsize != sizeof(Elf64_Phdr) || h.e_phnum == 0 ||
+      h.e_phoff + std::uintmax_t{h.e_phnum} * sizeof(Elf64_Phdr) > size) {
+    fail("truncated: " + std::to_string(size) + " bytes, program headers past the end");
+  }
+  std::vector<Elf64_Phdr> segments(h.e_phnum);
+  in.seekg(static_cast<std::streamoff>(h.e_phoff));
+  in.read(reinterpret_cast<char*>(segments.data()),
+          static_cast<std::streamsize>(segments.size() * sizeof(Elf64_Phdr)));
+  if (!in) fail("unreadable program headers");
+  for (const Elf64_Phdr& p : segments) {
+    if (p.p_type == PT_LOAD && p.p_offset + p.p_filesz > size) {
+      fail("truncated: " + std::to_string(size) + " bytes, a loadable segment needs " +
+           std::to_string(p.p_offset + p.p_filesz));
+    }
+  }
+  if (h.e_shnum > 0 && h.e_shoff + std::uintmax_t{h.e_shnum} * h.e_shentsize > size)
+    fail("truncated: " + std::to_string(size) + " bytes, section headers past the end");
+}
 
 template <typename F>
 void resolve(void* library, const fs::path& binary, const char* symbol, F*& slot) {
@@ -61,6 +107,16 @@ std::shared_ptr<const Fmu> Fmu::load(const fs::path& path, const LoadOptions& op
     throw FmuError(path.string() + ": the FMU has no binary for this platform (expected " +
                    "binaries/linux64/" + id + ".so)");
   }
+  // Only a library inside the FMU (a directory FMU may hold symbolic links).
+  const fs::path real = fs::weakly_canonical(binary, ec);
+  const fs::path real_root = fs::weakly_canonical(fmu->root_, ec);
+  const auto [root_end, _] =
+      std::mismatch(real_root.begin(), real_root.end(), real.begin(), real.end());
+  if (root_end != real_root.end()) {
+    throw FmuError(path.string() + ": binaries/linux64/" + id + ".so leads outside the FMU (" +
+                   real.string() + ")");
+  }
+  check_shared_library(binary, path, "binaries/linux64/" + id + ".so");
   fmu->library_ = dlopen(binary.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (fmu->library_ == nullptr) {
     const char* why = dlerror();

@@ -1,6 +1,7 @@
 #include "telecosim/fmu_import/model_description.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstdlib>
 #include <fstream>
@@ -201,6 +202,15 @@ std::vector<std::string> check_model_description(const ModelDescription& md) {
   std::map<std::pair<VariableType, fmi2ValueReference>, std::string> references;
   std::set<std::size_t> expected_outputs;
   std::set<std::size_t> expected_initial_unknowns;
+  // It names the binary (binaries/<platform>/<modelIdentifier>.so) and
+  // prefixes the C functions: a C identifier, nothing that walks a path.
+  const std::string& id = md.co_simulation.model_identifier;
+  if (id.empty() || !(std::isalpha(static_cast<unsigned char>(id[0])) || id[0] == '_') ||
+      !std::all_of(id.begin(), id.end(), [](char ch) {
+        return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_';
+      })) {
+    problems.push_back("CoSimulation modelIdentifier '" + id + "' is not a C identifier");
+  }
   for (std::size_t i = 0; i < md.variables.size(); ++i) {
     const ScalarVariable& v = md.variables[i];
     const std::string who = "line " + std::to_string(v.line) + ": variable '" + v.name + "': ";
