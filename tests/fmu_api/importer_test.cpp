@@ -232,6 +232,33 @@ TEST_F(DamagedFmu, ADirectoryFmuWhoseBinaryLeadsOutsideIsRefused) {
   }
 }
 
+TEST_F(DamagedFmu, AnEntryInflatingPastItsDeclaredSizeIsStopped) {
+  // 1 MiB of zeros deflates to 1 KiB; the archive then claims 100 bytes.
+  const fs::path lie = zip("lie.fmu", {}, {{"modelDescription.xml", std::string(1 << 20, '\0')}});
+  std::fstream f(lie, std::ios::in | std::ios::out | std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(f)), {});
+  const auto claim = [&](std::size_t at) {
+    const std::uint32_t hundred = 100;
+    f.seekp(static_cast<std::streamoff>(at));
+    f.write(reinterpret_cast<const char*>(&hundred), 4);  // little-endian host
+  };
+  ASSERT_EQ(bytes.compare(0, 4, "PK\x03\x04"), 0);
+  claim(22);                             // local header: uncompressed size
+  claim(bytes.find("PK\x01\x02") + 24);  // central directory: the same
+  f.close();
+  expect_load_error(lie, "entry 'modelDescription.xml' inflates past its declared 100 bytes");
+  EXPECT_FALSE(fs::exists(work_ / "unpack" / "modelDescription.xml"));
+}
+
+TEST_F(DamagedFmu, TooManyEntriesOrTooDeepAPathIsRefused) {
+  std::string deep;
+  for (int i = 0; i < 65; ++i) deep += "d/";
+  expect_load_error(zip("deep.fmu", {}, {{deep + "x", "x"}}), "folders deep, more than 64");
+  std::vector<std::pair<std::string, std::string>> many;
+  for (int i = 0; i <= 100'000; ++i) many.push_back({"e" + std::to_string(i), ""});
+  expect_load_error(zip("many.fmu", {}, many), "100001 entries, more than 100000");
+}
+
 TEST_F(DamagedFmu, NotAZipAtAll) {
   const fs::path junk = work_ / "junk.fmu";
   std::ofstream(junk) << "this is not a zip archive";

@@ -14,8 +14,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// Largest total unpacked size accepted (a guard against zip bombs).
+/// Largest total unpacked size accepted (a guard against zip bombs),
+/// counted on the bytes written; most entries and deepest entry path.
 constexpr std::uint64_t kMaxUnpackedBytes = 4ull << 30;
+constexpr zip_int64_t kMaxEntries = 100'000;
+constexpr std::ptrdiff_t kMaxDepth = 64;
 
 /// True if an archive entry name stays inside the extraction directory.
 bool is_safe_entry(std::string_view name) {
@@ -51,7 +54,11 @@ void unzip(const fs::path& archive, const fs::path& into) {
   }
   std::unique_ptr<zip_t, decltype(&zip_discard)> guard(zip, &zip_discard);
   const zip_int64_t entries = zip_get_num_entries(zip, 0);
-  std::uint64_t total = 0;
+  if (entries > kMaxEntries) {
+    throw FmuError(archive.string() + ": " + std::to_string(entries) + " entries, more than " +
+                   std::to_string(kMaxEntries));
+  }
+  std::uint64_t total = 0;  // bytes actually written, not the sizes the archive claims
   std::vector<char> buffer(1 << 16);
   for (zip_int64_t i = 0; i < entries; ++i) {
     zip_stat_t st;
@@ -63,9 +70,13 @@ void unzip(const fs::path& archive, const fs::path& into) {
       throw FmuError(archive.string() + ": entry '" + name +
                      "' would be written outside the directory it unpacks to");
     }
-    total += st.size;
-    if (total > kMaxUnpackedBytes)
-      throw FmuError(archive.string() + ": unpacks to more than 4 GiB");
+    const fs::path relative(name);
+    const auto depth = std::distance(relative.begin(), relative.end());
+    if (depth > kMaxDepth) {
+      throw FmuError(archive.string() + ": entry '" + name.substr(0, 80) + "...' is " +
+                     std::to_string(depth) + " folders deep, more than " +
+                     std::to_string(kMaxDepth));
+    }
     const fs::path target = into / name;
     if (name.back() == '/') {
       fs::create_directories(target);
@@ -77,12 +88,24 @@ void unzip(const fs::path& archive, const fs::path& into) {
     if (!file) throw FmuError(archive.string() + ": cannot open entry '" + name + "'");
     std::ofstream out(target, std::ios::binary);
     zip_int64_t n = 0;
+    std::uint64_t written = 0;
     while ((n = zip_fread(file.get(), buffer.data(), buffer.size())) > 0) {
+      written += static_cast<std::uint64_t>(n);
+      total += static_cast<std::uint64_t>(n);
+      if (written > st.size) {
+        throw FmuError(archive.string() + ": entry '" + name + "' inflates past its declared " +
+                       std::to_string(st.size) + " bytes");
+      }
+      if (total > kMaxUnpackedBytes) {
+        throw FmuError(archive.string() + ": unpacks to more than " +
+                       std::to_string(kMaxUnpackedBytes >> 20) + " MiB");
+      }
       out.write(buffer.data(), n);
     }
     if (n < 0 || !out) {
       throw FmuError(archive.string() + ": cannot extract entry '" + name + "' to " +
-                     target.string());
+                     target.string() +
+                     (n < 0 ? std::string(" (") + zip_file_strerror(file.get()) + ")" : ""));
     }
   }
 }
