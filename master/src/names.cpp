@@ -6,21 +6,6 @@
 namespace telecosim::master {
 namespace {
 
-bool match(std::string_view p, std::string_view s, std::string* captured, bool first_star) {
-  if (p.empty()) return s.empty();
-  if (p.front() == '*') {
-    for (std::size_t k = 0; k <= s.size(); ++k) {
-      if (match(p.substr(1), s.substr(k), nullptr, false)) {
-        if (first_star && captured != nullptr) *captured = std::string(s.substr(0, k));
-        return true;
-      }
-    }
-    return false;
-  }
-  return !s.empty() && p.front() == s.front() &&
-         match(p.substr(1), s.substr(1), captured, first_star);
-}
-
 std::size_t edit_distance(std::string_view a, std::string_view b) {
   std::vector<std::size_t> row(b.size() + 1);
   std::iota(row.begin(), row.end(), 0);
@@ -39,7 +24,35 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 }  // namespace
 
 bool glob_match(std::string_view pattern, std::string_view name, std::string* captured) {
-  return match(pattern, name, captured, true);
+  // '*' only: the text between stars must appear in order. The first piece
+  // is a prefix, the last a suffix, each middle piece is taken at its
+  // leftmost place (if any placement matches, that one does): one pass
+  // over the name, however many stars (backtracking was exponential).
+  std::vector<std::string_view> pieces;
+  for (std::size_t from = 0;;) {
+    const std::size_t star = pattern.find('*', from);
+    pieces.push_back(pattern.substr(from, star == std::string_view::npos ? star : star - from));
+    if (star == std::string_view::npos) break;
+    from = star + 1;
+  }
+  if (pieces.size() == 1) return pattern == name;
+  const std::string_view first = pieces.front(), last = pieces.back();
+  if (name.size() < first.size() + last.size() || !name.starts_with(first) || !name.ends_with(last))
+    return false;
+  const std::size_t end = name.size() - last.size();
+  std::size_t at = first.size();
+  std::size_t first_star_end =
+      pieces.size() == 2 ? end : at;  // "a**b": the first '*' takes nothing
+  for (std::size_t k = 1; k + 1 < pieces.size(); ++k) {
+    if (pieces[k].empty()) continue;
+    const std::size_t found = name.substr(0, end).find(pieces[k], at);
+    if (found == std::string_view::npos) return false;
+    if (k == 1) first_star_end = found;
+    at = found + pieces[k].size();
+  }
+  if (captured != nullptr)
+    *captured = std::string(name.substr(first.size(), first_star_end - first.size()));
+  return true;
 }
 
 std::string closest(std::string_view name, const std::vector<std::string>& candidates) {

@@ -44,6 +44,60 @@ TEST(Names, GlobsAndSuggestions) {
   EXPECT_EQ(closest("zzz", {"pid.kp.luff"}), "");
 }
 
+/// The matcher as it was: recursive, leftmost-shortest for the first '*'
+/// (exponential on many stars, exact on small cases): the reference.
+bool reference_match(std::string_view p, std::string_view s, std::string* captured, bool first) {
+  if (p.empty()) return s.empty();
+  if (p.front() == '*') {
+    for (std::size_t k = 0; k <= s.size(); ++k) {
+      if (reference_match(p.substr(1), s.substr(k), nullptr, false)) {
+        if (first && captured != nullptr) *captured = std::string(s.substr(0, k));
+        return true;
+      }
+    }
+    return false;
+  }
+  return !s.empty() && p.front() == s.front() &&
+         reference_match(p.substr(1), s.substr(1), captured, first);
+}
+
+TEST(Names, GlobMatchingAgreesWithTheBacktrackingReferenceOnEverySmallCase) {
+  // Every pattern over {a, b, *} up to 6 symbols against every name over
+  // {a, b} up to 6 letters: the same answer and the same capture.
+  std::vector<std::string> patterns{""}, names{""};
+  for (int len = 1; len <= 6; ++len) {
+    for (std::size_t n = 0, size = patterns.size(); n < size; ++n)
+      if (patterns[n].size() == static_cast<std::size_t>(len - 1))
+        for (char c : {'a', 'b', '*'}) patterns.push_back(patterns[n] + c);
+    for (std::size_t n = 0, size = names.size(); n < size; ++n)
+      if (names[n].size() == static_cast<std::size_t>(len - 1))
+        for (char c : {'a', 'b'}) names.push_back(names[n] + c);
+  }
+  long compared = 0;
+  for (const std::string& p : patterns) {
+    for (const std::string& n : names) {
+      std::string a = "unset", b = "unset";
+      const bool ours = glob_match(p, n, &a);
+      ASSERT_EQ(ours, reference_match(p, n, &b, true)) << p << " ~ " << n;
+      if (ours && p.find('*') != std::string::npos) {
+        ASSERT_EQ(a, b) << p << " ~ " << n;
+      }
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, 1093L * 127L);
+}
+
+TEST(Names, ManyStarsDoNotBacktrack) {
+  // 30 stars against 60 letters that almost match: the reference would try
+  // on the order of C(60, 30) = 1e17 splits; this returns in one pass.
+  std::string pattern;
+  for (int i = 0; i < 30; ++i) pattern += "*a";
+  pattern += "*b";
+  EXPECT_FALSE(glob_match(pattern, std::string(60, 'a')));
+  EXPECT_TRUE(glob_match(pattern, std::string(60, 'a') + "b"));
+}
+
 TEST(Config, ReadsTimesAsIntegerNanosecondsAndResolvesPaths) {
   TempDir dir;
   const auto file =
