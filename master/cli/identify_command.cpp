@@ -42,6 +42,7 @@ void write_replays(const cm::Identifier& identifier, const cm::IdentificationRes
     }
     out.write_row(log.time_s[k], row);
   }
+  out.close();
 }
 
 }  // namespace

@@ -22,12 +22,44 @@ CsvRecorder::CsvRecorder(const std::filesystem::path& file, const std::vector<Co
     if (!c.unit.empty()) header += " [" + c.unit + "]";
   }
   header += "\n";
-  std::fwrite(header.data(), 1, header.size(), file_);
+  if (header.size() <= buffer_.size()) {
+    std::memcpy(buffer_.data(), header.data(), header.size());
+    used_ = header.size();
+  } else {
+    write(header.data(), header.size());
+  }
 }
 
 CsvRecorder::~CsvRecorder() {
-  flush();
-  if (file_ != nullptr) std::fclose(file_);
+  try {
+    close();
+  } catch (const std::exception&) {
+    // Reported by the run's own flush and close; a destructor must not throw.
+  }
+}
+
+void CsvRecorder::write(const char* data, std::size_t size) {
+  if (std::fwrite(data, 1, size, file_) != size) {
+    throw std::runtime_error(path_.string() +
+                             ": cannot write the results: " + std::strerror(errno));
+  }
+}
+
+void CsvRecorder::close() {
+  if (file_ == nullptr) return;
+  std::FILE* f = file_;
+  try {
+    flush();
+  } catch (...) {
+    file_ = nullptr;
+    std::fclose(f);
+    throw;
+  }
+  file_ = nullptr;
+  if (std::fclose(f) != 0) {
+    throw std::runtime_error(path_.string() +
+                             ": cannot write the results: " + std::strerror(errno));
+  }
 }
 
 void CsvRecorder::append(double value) {
@@ -54,9 +86,13 @@ void CsvRecorder::write_row(double time_s, std::span<const double> values) {
 
 void CsvRecorder::flush() {
   if (file_ == nullptr) return;
-  if (used_ > 0) std::fwrite(buffer_.data(), 1, used_, file_);
+  const std::size_t n = used_;
   used_ = 0;
-  std::fflush(file_);
+  if (n > 0) write(buffer_.data(), n);
+  if (std::fflush(file_) != 0) {
+    throw std::runtime_error(path_.string() +
+                             ": cannot write the results: " + std::strerror(errno));
+  }
 }
 
 }  // namespace telecosim::master

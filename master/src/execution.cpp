@@ -85,7 +85,12 @@ class Runner {
       report_.error = e.what();
     }
     if (recorder_) {
-      recorder_->flush();
+      try {
+        recorder_->close();
+      } catch (const std::exception& e) {
+        if (report_.ok) report_.error = e.what();
+        report_.ok = false;
+      }
       report_.rows = recorder_->rows();
     } else if (options_.table != nullptr && !options_.table->columns.empty()) {
       report_.rows = options_.table->rows();

@@ -137,6 +137,7 @@ std::int64_t simulate_single(const SingleFmuRun& run) {
     recorder.write_row(to_seconds(t + run.step_size), values);
   }
   instance.terminate();
+  recorder.close();  // a results file the disk refused is an error, not exit 0
   return steps;
 }
 

@@ -135,6 +135,20 @@ TEST(Cli, ExportsAnSspAndRunsItWithTheSameResults) {
   EXPECT_NE(r.exit_code, 0);
 }
 
+TEST(Cli, AResultsFileTheDiskRefusesStopsTheRunWithAnError) {
+  // /dev/full: every write fails with ENOSPC, as on a full disk.
+  TempDir dir;
+  const auto config = dir.write("c.yaml", lag_config(0.5));
+  Result r = telecosim({"run", config.string(), "--output", "/dev/full"}, dir);
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("/dev/full: cannot write the results: No space left on device"));
+  r = telecosim(
+      {"simulate", TELECOSIM_FIRST_ORDER_LAG_FMU, "--stop-time", "0.5", "--output", "/dev/full"},
+      dir);
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("/dev/full: cannot write the results: No space left on device"));
+}
+
 TEST(Cli, InspectListsVariables) {
   TempDir dir;
   const Result r = telecosim({"inspect", TELECOSIM_FIRST_ORDER_LAG_FMU}, dir);

@@ -28,12 +28,17 @@ class CsvRecorder {
 
   /// Append one row. @pre values.size() == number of columns.
   void write_row(double time_s, std::span<const double> values);
-  /// Push buffered rows to the file (also done on destruction).
+  /// Push buffered rows to the file. @throws std::runtime_error naming the
+  /// file when the system refuses them (a full disk): never a silent loss.
   void flush();
+  /// Flush and close (also done, without throwing, on destruction).
+  /// @throws std::runtime_error as flush, or when closing fails.
+  void close();
   [[nodiscard]] std::size_t rows() const { return rows_; }
 
  private:
   void append(double value);
+  void write(const char* data, std::size_t size);
   std::FILE* file_ = nullptr;
   std::filesystem::path path_;
   std::vector<char> buffer_;
