@@ -29,15 +29,30 @@ ConnectionConfig parse_connection(const Reader& r, const YAML::Node& node) {
   return c;
 }
 
+Config read_config(const fs::path& file);
+
 }  // namespace
 
 Config load_config(const fs::path& path) {
   const fs::path file = fs::absolute(path).lexically_normal();
   if (!fs::is_regular_file(file)) throw ConfigError({file, 0}, "no such config file");
+  // yaml-cpp's own conversions (a key that is a list, a scalar read as a
+  // map) carry a position, not a file: name both.
+  try {
+    return read_config(file);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError({file, static_cast<std::size_t>(e.mark.line + 1)}, "YAML: " + e.msg);
+  }
+}
+
+namespace {
+
+Config read_config(const fs::path& file) {
   const YAML::Node root = load_yaml(file);
   const Reader r(file);
   Config c;
   c.file = file;
+  if (root.IsNull()) throw ConfigError({file, 1}, "empty document: the config must be a mapping");
   if (!root.IsMap()) r.fail(root, "the config must be a mapping");
   r.keys(root, "the config",
          {"simulation", "components", "connections", "events", "record", "metrics", "comparison",
@@ -158,7 +173,8 @@ Config load_config(const fs::path& path) {
     }
     if (const YAML::Node d = rec["decimation"]) {
       const double k = r.number(d, "decimation");
-      if (k < 1 || k != std::floor(k)) r.fail(d, "decimation must be a whole number >= 1");
+      if (k < 1 || k != std::floor(k) || k > 1e9)
+        r.fail(d, "decimation must be a whole number from 1 to 1e9");
       c.record.decimation = static_cast<int>(k);
     }
   }
@@ -205,6 +221,8 @@ Config load_config(const fs::path& path) {
   return c;
 }
 
+}  // namespace
+
 void apply_override(Config& config, const std::string& assignment) {
   const std::size_t eq = assignment.find('=');
   const std::size_t dot = assignment.find('.');
@@ -219,11 +237,11 @@ void apply_override(Config& config, const std::string& assignment) {
     for (ParameterValue& p : c.parameters) {
       if (p.name == variable) {
         p.text = value;
-        p.origin = {"--set", 0};
+        p.origin = {"--set " + assignment, 0};
         return;
       }
     }
-    c.parameters.push_back({variable, value, {"--set", 0}});
+    c.parameters.push_back({variable, value, {"--set " + assignment, 0}});
     return;
   }
   throw std::invalid_argument("--set " + assignment + ": no component '" + component + "'");

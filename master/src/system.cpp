@@ -1,5 +1,7 @@
 #include "telecosim/master/system.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -79,6 +81,14 @@ System::System(const Config& config, FmuLibrary* library) : config_(config) {
         throw ConfigError(p.origin, ref.name + " is a " +
                                         std::string(fmi2::to_string(v.causality)) +
                                         ", not a parameter or input");
+      }
+      // A file a parameter names must be there now, not fail deep inside
+      // the FMU's initialisation (or not at all).
+      if (v.type == VariableType::kString && p.name.ends_with("_file") && !p.text.empty()) {
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(p.text, ec) || ::access(p.text.c_str(), R_OK) != 0) {
+          throw ConfigError(p.origin, ref.name + ": no readable file " + p.text);
+        }
       }
       components_[i].assignments.push_back({ref, typed(v, p.text, p.origin, ref.name), p.origin});
     }

@@ -121,6 +121,40 @@ TEST(Config, EnvironmentVariablesExpand) {
       HasSubstr("c.yaml:4: environment variable 'TELECOSIM_UNSET_VARIABLE_X' is not set"));
 }
 
+TEST(Config, ValuesOutOfRangeAndOddYamlNameTheFileAndLine) {
+  // Each of these escaped with a message naming no file, or not at all.
+  EXPECT_THAT(error_of(header(1e10) + kOneLag),
+              HasSubstr("c.yaml:1: 'stop_time_s': time 10000000000.000000 s is not representable"));
+  EXPECT_THAT(error_of("simulation: {start_time_s: -4.5e9, stop_time_s: 4.5e9, step_size_s: 1}\n" +
+                       kOneLag),
+              HasSubstr("c.yaml:1: 'start_time_s': time"));  // the difference would overflow
+  EXPECT_THAT(error_of(header() + kOneLag + "record: {decimation: 1e12}\n"),
+              HasSubstr("c.yaml:5: decimation must be a whole number from 1 to 1e9"));
+  EXPECT_THAT(error_of(header() + "components:\n  ? [a, b]\n  : {fmu: " + test::lag() + "}\n"),
+              HasSubstr("c.yaml:3: YAML: bad conversion"));
+  EXPECT_THAT(error_of(""), HasSubstr("c.yaml:1: empty document: the config must be a mapping"));
+  EXPECT_THAT(error_of("# nothing but a comment\n"), HasSubstr("empty document"));
+}
+
+TEST(Config, AParameterNamingAFileThatIsNotThereIsAnErrorBeforeTheRun) {
+  const std::string text = header() +
+                           "components:\n  r:\n    fmu: " + std::string(TELECOSIM_REFERENCE_FMU) +
+                           "\n    parameters: {trajectory_file: nothere.yaml}\n";
+  EXPECT_THAT(error_of(text, true), HasSubstr("c.yaml:5: r.trajectory_file: no readable file "));
+}
+
+TEST(Config, BadOverridesNameTheOverride) {
+  TempDir dir;
+  Config c = load_config(dir.write("c.yaml", header() + kOneLag));
+  apply_override(c, "a.tau_s=abc");
+  try {
+    System s(c);
+    ADD_FAILURE() << "accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("--set a.tau_s=abc: 'abc' is not a valid Real for a.tau_s"));
+  }
+}
+
 TEST(Config, BadFilesNameTheLine) {
   EXPECT_THAT(error_of("simulation: {stop_time_s: 1, step_size_s: 0.1\n"), HasSubstr("c.yaml:"));
   EXPECT_THAT(error_of(header() + "components:\n  a: {fmu: /no/such.fmu}\n"),

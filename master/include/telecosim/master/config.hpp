@@ -16,7 +16,10 @@ namespace telecosim::master {
 struct Origin {
   std::filesystem::path file;
   std::size_t line = 0;
-  [[nodiscard]] std::string str() const { return file.string() + ":" + std::to_string(line); }
+  /// "file:line", or "file" alone where no line applies (line 0).
+  [[nodiscard]] std::string str() const {
+    return line == 0 ? file.string() : file.string() + ":" + std::to_string(line);
+  }
 };
 
 /// A configuration error: the message starts with "file:line: ".

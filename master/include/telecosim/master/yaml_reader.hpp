@@ -56,7 +56,11 @@ class Reader {
   }
 
   [[nodiscard]] SimDuration seconds(const YAML::Node& node, const std::string& what) const {
-    return from_seconds(number(node, what));
+    try {
+      return from_seconds(number(node, what));
+    } catch (const std::invalid_argument& e) {
+      fail(node, "'" + what + "': " + e.what());
+    }
   }
 
   [[nodiscard]] std::filesystem::path path(const YAML::Node& node, const std::string& what) const {
