@@ -37,6 +37,12 @@ std::atomic<bool> g_stop{false};
 
 extern "C" void on_signal(int) { g_stop.store(true); }
 
+/// Ctrl-C, kill, a closed terminal or Ctrl-\\ end the current step and keep
+/// the results (exit 130), instead of killing the process mid-write.
+void stop_on_signals() {
+  for (int s : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) std::signal(s, on_signal);
+}
+
 /// `telecosim ecu`: serve the virtual ECU on a bus until Ctrl-C or until the
 /// bus goes away.
 int run_ecu(const std::string& bus, const std::string& urdf, const std::string& parameters,
@@ -49,8 +55,7 @@ int run_ecu(const std::string& bus, const std::string& urdf, const std::string& 
   config.step_s = step_s;
   hw::VirtualEcu ecu(hw::load_twin(urdf, parameters, {0.0, 0.3, 2.0, -0.3, 0.0, 0.0, 1.0}), config);
   hw::CanChannel channel = hw::CanChannel::connect_unix(bus.substr(5));
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  stop_on_signals();
   auto send = [&](const std::vector<hw::CanMessage>& frames) {
     for (const hw::CanMessage& m : frames) {
       if (!channel.write(m)) throw hw::CanError("bus " + bus + ": send buffer full");
@@ -124,6 +129,9 @@ void write_metrics_csv(const fs::path& file,
 int run_config(const std::string& path, const std::vector<std::string>& sets,
                std::optional<double> stop_time, const std::string& output,
                std::optional<double> real_time, bool validate_only) {
+  // Before anything is unpacked: a signal while the FMUs load still leaves
+  // through the destructors that remove them.
+  stop_on_signals();
   std::unique_ptr<SspPackage> package;  // an .ssp's files, for as long as the run
   Config config = load_system_description(path, package, stop_time);
   for (const std::string& s : sets) apply_override(config, s);
@@ -138,11 +146,18 @@ int run_config(const std::string& path, const std::vector<std::string>& sets,
                 config.events.size(), system.recorded().size());
     return 0;
   }
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  if (g_stop.load()) {
+    std::fprintf(stderr, "interrupted while loading: nothing run\n");
+    return 130;
+  }
   RunOptions options;
   options.real_time_factor = real_time;
   options.stop = &g_stop;
+  // Said once the FMUs are initialised: a caller waiting to interrupt the
+  // run (or to watch it) knows from this line that it steps.
+  options.after_initialisation = [&](System&) {
+    std::fprintf(stderr, "initialised: stepping to t = %g s\n", to_seconds(config.stop_time));
+  };
   const RunReport report = run(system, options);
   for (const std::string& w : report.warnings) {
     if (std::find(system.warnings().begin(), system.warnings().end(), w) ==
@@ -172,7 +187,7 @@ int run_config(const std::string& path, const std::vector<std::string>& sets,
     write_metrics_json(json, all);
   }
   if (report.interrupted) {
-    std::fprintf(stderr, "interrupted: results up to t = %g s kept\n", report.end_time_s);
+    std::fprintf(stderr, "interrupted: results up to t = %g s kept\n", report.last_row_time_s);
     return 130;
   }
   return 0;
@@ -455,8 +470,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "socketcand raw mode on 127.0.0.1:%u (bus name: any)\n",
                      bus.socketcand_port());
       }
-      std::signal(SIGINT, on_signal);
-      std::signal(SIGTERM, on_signal);
+      stop_on_signals();
       std::fprintf(stderr, "virtual CAN bus on %s (Ctrl-C to stop)\n", vbus_path.c_str());
       bus.run(g_stop);
       std::fprintf(stderr, "relayed %ld frames, dropped %ld, corrupted %ld\n", bus.relayed(),

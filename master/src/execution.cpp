@@ -1,5 +1,7 @@
 #include "telecosim/master/execution.hpp"
 
+#include <time.h>
+
 #include <chrono>
 #include <cstdio>
 #include <map>
@@ -295,6 +297,7 @@ class Runner {
       }
     }
     if (recorder_) recorder_->write_row(to_seconds(t), row_);
+    report_.last_row_time_s = to_seconds(t);
     if (CsvTable* table = options_.table) {
       table->columns[0].push_back(to_seconds(t));
       for (std::size_t k = 0; k < row_.size(); ++k) table->columns[k + 1].push_back(row_[k]);
@@ -306,11 +309,23 @@ class Runner {
         wall_start +
         std::chrono::duration_cast<std::chrono::steady_clock::duration>(
             std::chrono::duration<double>(to_seconds(t - start_) / *options_.real_time_factor));
-    const auto now = std::chrono::steady_clock::now();
-    if (now > due) {
+    if (std::chrono::steady_clock::now() > due) {
       ++report_.deadline_misses;
-    } else {
-      std::this_thread::sleep_until(due);
+      return;
+    }
+    // clock_nanosleep returns early (EINTR) when a signal reaches this
+    // thread; in slices of at most 20 ms, a stop set from another thread
+    // is seen soon too.
+    while (std::chrono::steady_clock::now() < due) {
+      if (options_.stop != nullptr && options_.stop->load()) return;
+      const auto slice =
+          std::min(due, std::chrono::steady_clock::now() + std::chrono::milliseconds(20));
+      const auto ns =
+          std::chrono::duration_cast<std::chrono::nanoseconds>(slice.time_since_epoch()).count();
+      const timespec until{static_cast<time_t>(ns / 1'000'000'000),
+                           static_cast<long>(ns % 1'000'000'000)};
+      (void)clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &until,
+                            nullptr);  // steady_clock's clock
     }
   }
 

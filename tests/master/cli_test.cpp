@@ -80,37 +80,85 @@ TEST(Cli, BadConfigsExitNonZeroNamingFileAndLineWithoutAResultsFile) {
   EXPECT_NE(missing.exit_code, 0);
 }
 
-TEST(Cli, CtrlCLeavesAValidCsvWithEveryCompletedStep) {
-  TempDir dir;
-  const auto config = dir.write("long.yaml", lag_config(1e6));
-  const std::string out = (dir.path() / "r.csv").string();
-  std::vector<std::string> args{TELECOSIM_EXECUTABLE, "run", config.string(), "--output", out};
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+/// `telecosim ARGS` with stderr on a pipe, read up to the line saying the
+/// run steps (explicit readiness: no sleeping, no polling files).
+struct Spawned {
   pid_t pid = 0;
-  ASSERT_EQ(posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ), 0);
-  // Wait until the run has written results, then interrupt it.
-  for (int i = 0;
-       i < 200 && (!std::filesystem::exists(out) || std::filesystem::file_size(out) < 200000);
-       ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  FILE* err = nullptr;
+  std::string log;
+  Spawned(std::vector<std::string> args) {
+    args.insert(args.begin(), TELECOSIM_EXECUTABLE);
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    int fds[2];
+    EXPECT_EQ(pipe(fds), 0);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_adddup2(&actions, fds[1], 2);
+    posix_spawn_file_actions_addclose(&actions, fds[0]);
+    EXPECT_EQ(posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ), 0);
+    posix_spawn_file_actions_destroy(&actions);
+    close(fds[1]);
+    err = fdopen(fds[0], "r");
   }
-  kill(pid, SIGINT);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  posix_spawn_file_actions_destroy(&actions);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 130);
-  const CsvTable t = read_csv(out);  // throws on a torn row
-  ASSERT_GT(t.rows(), 100u);
-  // Rows are consecutive steps: the step count output matches the row index.
-  const auto& steps = t.column("a.step_count");
-  for (std::size_t k = 0; k < steps.size(); ++k) ASSERT_EQ(steps[k], static_cast<double>(k));
+  /// Read stderr until a line containing `text` (false at its end).
+  bool until(const std::string& text) {
+    char line[4096];
+    while (std::fgets(line, sizeof line, err) != nullptr) {
+      log += line;
+      if (std::string(line).find(text) != std::string::npos) return true;
+    }
+    return false;
+  }
+  /// The exit code (-1 if killed by a signal), the rest of stderr read.
+  int wait() {
+    (void)until("\x01never");
+    std::fclose(err);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+};
+
+TEST(Cli, SignalsEndTheRunWithEveryCompletedStepKept) {
+  // SIGINT, SIGTERM, SIGHUP, SIGQUIT alike: the step ends, the CSV is whole,
+  // exit 130, and the message gives the last row's time exactly (with
+  // decimation the last step's time is usually later).
+  for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) {
+    SCOPED_TRACE(sig);
+    TempDir dir;
+    const auto config = dir.write(
+        "long.yaml",
+        lag_config(1e6).replace(lag_config(1e6).find("record: {"), 9, "record: {decimation: 7, "));
+    const std::string out = (dir.path() / "r.csv").string();
+    Spawned run({"run", config.string(), "--output", out});
+    ASSERT_TRUE(run.until("initialised: stepping")) << run.log;
+    kill(run.pid, sig);
+    EXPECT_EQ(run.wait(), 130) << run.log;
+    const CsvTable t = read_csv(out);  // throws on a torn row
+    ASSERT_GT(t.rows(), 1u);
+    // Rows are every 7th step: the step count output says so.
+    const auto& steps = t.column("a.step_count");
+    for (std::size_t k = 0; k < steps.size(); ++k) ASSERT_EQ(steps[k], 7.0 * k);
+    char expected[64];
+    std::snprintf(expected, sizeof expected, "results up to t = %g s kept",
+                  t.column("time").back());
+    EXPECT_THAT(run.log, HasSubstr(expected));
+  }
+}
+
+TEST(Cli, RealTimePacingWakesForASignal) {
+  // One step of 1 ms paced at 1e-7 x real time lasts 10^4 s: only a pacing
+  // that wakes for the signal ends this test (else ctest's time-out does).
+  TempDir dir;
+  const auto config = dir.write("slow.yaml", lag_config(1.0));
+  Spawned run(
+      {"run", config.string(), "--output", (dir.path() / "r.csv").string(), "--real-time", "1e-7"});
+  ASSERT_TRUE(run.until("initialised: stepping")) << run.log;
+  kill(run.pid, SIGINT);
+  EXPECT_EQ(run.wait(), 130) << run.log;
 }
 
 TEST(Cli, ExportsAnSspAndRunsItWithTheSameResults) {

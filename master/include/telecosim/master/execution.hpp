@@ -35,6 +35,7 @@ struct RunReport {
   bool interrupted = false;
   std::int64_t steps = 0;
   double end_time_s = 0;
+  double last_row_time_s = 0;  ///< time of the last results row (decimation leaves gaps)
   std::size_t rows = 0;
   double wall_time_s = 0;            ///< initialisation and stepping
   double initialisation_time_s = 0;  ///< of which initialisation (to the first row)
