@@ -166,7 +166,7 @@ TEST_F(DamagedFmu, MalformedXml) {
       zip("d.fmu", {{"binaries/linux64/c_oscillator.so", so_}},
           {{"modelDescription.xml",
             "<?xml version=\"1.0\"?>\n<fmiModelDescription\n  fmiVersion=\"2.0\"\n<"}}),
-      "modelDescription.xml:4: malformed XML");
+      "d.fmu/modelDescription.xml:4: malformed XML");  // the user's file, not our copy
 }
 
 TEST_F(DamagedFmu, XmlBreakingTheRules) {

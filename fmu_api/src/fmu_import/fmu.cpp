@@ -94,7 +94,13 @@ std::shared_ptr<const Fmu> Fmu::load(const fs::path& path, const LoadOptions& op
   if (!fs::is_regular_file(xml, ec)) {
     throw FmuError(path.string() + ": the FMU has no modelDescription.xml");
   }
-  fmu->description_ = read_model_description(xml);
+  {
+    // Messages name the .fmu the user gave and the entry inside it, not our
+    // temporary copy.
+    std::ifstream in(xml, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), {});
+    fmu->description_ = parse_model_description(text, (path / "modelDescription.xml").string());
+  }
   if (const auto problems = check_model_description(fmu->description_); !problems.empty()) {
     std::string message = path.string() + ": modelDescription.xml breaks the FMI 2.0 rules:";
     for (const std::string& p : problems) message += "\n  - " + p;
