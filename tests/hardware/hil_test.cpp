@@ -39,21 +39,30 @@ using test::TempDir;
 class Process {
  public:
   explicit Process(std::vector<std::string> args, const std::string& log = "/dev/null") {
-    std::vector<char*> argv;
-    for (std::string& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&actions, 1, 2);
-    if (posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ) != 0) pid_ = -1;
-    posix_spawn_file_actions_destroy(&actions);
+    spawn(args, log, -1);
+  }
+  /// A server: its stderr is read up to the line holding `ready` (it says
+  /// so once it listens or is connected: explicit readiness, no polling).
+  Process(std::vector<std::string> args, const std::string& log, const std::string& ready) {
+    int fds[2];
+    EXPECT_EQ(pipe(fds), 0);
+    spawn(args, log, fds[1]);
+    close(fds[1]);
+    err_ = fdopen(fds[0], "r");
+    char line[4096];
+    while (std::fgets(line, sizeof line, err_) != nullptr) {
+      said_ += line;
+      if (std::string(line).find(ready) != std::string::npos) return;
+    }
+    ADD_FAILURE() << args[0] << " " << args[1] << " ended without saying '" << ready
+                  << "': " << said_;
   }
   ~Process() {
     if (pid_ > 0) {
       kill(pid_, SIGKILL);
       (void)wait();
     }
+    if (err_ != nullptr) std::fclose(err_);
   }
   void signal(int s) const { kill(pid_, s); }
   /// @return the exit status (-1 if killed by a signal).
@@ -63,32 +72,44 @@ class Process {
     pid_ = -1;
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   }
+  /// What the server said on stderr up to its readiness line.
+  [[nodiscard]] const std::string& said() const { return said_; }
 
  private:
+  void spawn(std::vector<std::string>& args, const std::string& log, int err) {
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (err >= 0) {
+      posix_spawn_file_actions_adddup2(&actions, err, 2);
+    } else {
+      posix_spawn_file_actions_adddup2(&actions, 1, 2);
+    }
+    if (posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ) != 0) pid_ = -1;
+    posix_spawn_file_actions_destroy(&actions);
+  }
+
   pid_t pid_ = -1;
+  FILE* err_ = nullptr;  ///< kept open: a server writing later must not get SIGPIPE
+  std::string said_;
 };
 
-void wait_for(const std::filesystem::path& p) {
-  for (int i = 0; i < 200 && !std::filesystem::exists(p); ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+/// `telecosim vbus` on `bus` (with `options`), once it listens.
+Process vbus(const std::string& bus, const std::vector<std::string>& options = {}) {
+  std::vector<std::string> args{TELECOSIM_EXECUTABLE, "vbus", bus};
+  args.insert(args.end(), options.begin(), options.end());
+  return Process(args, "/dev/null", "virtual CAN bus on");
 }
 
-/// Until a TCP listener accepts on 127.0.0.1:port (a connection is the proof
-/// that it listens; the server drops the probe like any client that leaves).
-void wait_for_listener(const std::string& port) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-  while (std::chrono::steady_clock::now() < deadline) {
-    const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-    sockaddr_in address{};
-    address.sin_family = AF_INET;
-    address.sin_port = htons(static_cast<std::uint16_t>(std::stoi(port)));
-    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    const bool up = ::connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0;
-    ::close(fd);
-    if (up) return;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  FAIL() << "nothing listens on 127.0.0.1:" << port;
+/// The socketcand port a `vbus --socketcand 0` reported.
+std::string socketcand_port(const Process& vbus) {
+  const std::string& said = vbus.said();
+  const std::size_t at = said.find("127.0.0.1:");
+  EXPECT_NE(at, std::string::npos) << said;
+  return std::to_string(std::stoi(said.substr(at + 10)));
 }
 
 std::string example(const std::string& file) {
@@ -188,8 +209,7 @@ TEST(TelehandlerCanFmu, BadBusesGetANamedErrorAtInitialisation) {
   }
   // And a silent bus: no feedback within startup_timeout_s, fault code named.
   const std::string path = (dir.path() / "quiet.sock").string();
-  Process vbus({TELECOSIM_EXECUTABLE, "vbus", path});
-  wait_for(path);
+  const Process quiet = vbus(path);
   Instance i(fmu, "can");
   i.set_string(i.value_reference("bus", fmi2::VariableType::kString), "unix:" + path);
   i.set_real("startup_timeout_s", 0.2);
@@ -227,11 +247,6 @@ TEST(HardwareInTheLoop, TheExampleSwapsOnlyThePlant) {
   EXPECT_EQ(only_hil[2], "  file: ../results/hil_step_response.csv");
 }
 
-std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
-  a.insert(a.end(), b.begin(), b.end());
-  return a;
-}
-
 /// How closely two closed-loop runs of the step scenario agree when their
 /// sensor readings differ by the protocol's re-quantisation (see below).
 const std::vector<std::pair<const char*, double>> kAgreement{
@@ -245,11 +260,9 @@ struct Rig {
   std::vector<std::string> faults_;
   TempDir dir;
   std::string bus = (dir.path() / "bus.sock").string();
-  Process vbus{with({TELECOSIM_EXECUTABLE, "vbus", bus}, faults_)};
-  Process ecu = [&] {
-    wait_for(bus);
-    return Process({TELECOSIM_EXECUTABLE, "ecu", "--bus", "unix:" + bus});
-  }();
+  Process vbus_process = vbus(bus, faults_);
+  // Connected and its encoders announced: a host started now finds it.
+  Process ecu{{TELECOSIM_EXECUTABLE, "ecu", "--bus", "unix:" + bus}, "/dev/null", "virtual ECU on"};
 };
 
 TEST(HardwareInTheLoop, StepScenarioMatchesTheTwinWithinTheProtocolResolution) {
@@ -284,7 +297,6 @@ TEST(HardwareInTheLoop, StepScenarioMatchesTheTwinWithinTheProtocolResolution) {
 
 TEST(HardwareInTheLoop, AKilledEcuFaultsCommandsNeutralAndKeepsTheResults) {
   Rig rig;
-  wait_for(rig.bus);
   // A listener on the bus, as a CAN tool would be, reading all along (a
   // client that does not read loses frames when its buffer fills).
   CanChannel listener = CanChannel::connect_unix(rig.bus);
@@ -362,9 +374,8 @@ TEST(HardwareInTheLoop, DroppedFramesLatchAFault) {
 
 TEST(HardwareInTheLoop, ThroughSocketcandTheRunIsTheSameAsThroughTheUnixBus) {
   Rig local;
-  const std::string port = std::to_string(20000 + (::getpid() + 7919) % 20000);
-  Rig remote({"--socketcand", port}, "-remote");
-  wait_for_listener(port);
+  Rig remote({"--socketcand", "0"}, "-remote");  // any free port, reported
+  const std::string port = socketcand_port(remote.vbus_process);
   Process a({TELECOSIM_EXECUTABLE, "run", scenario(local.dir, "hil", "unix:" + local.bus, 4)});
   const std::string log = (remote.dir.path() / "hil.log").string();
   Process b({TELECOSIM_EXECUTABLE, "run",
@@ -391,10 +402,8 @@ TEST(HardwareInTheLoop, ThroughSocketcandTheRunIsTheSameAsThroughTheUnixBus) {
 TEST(Socketcand, PythonCanSeesTheCommandFramesAndItsFramesReachTheHost) {
   TempDir dir;
   const std::string bus = (dir.path() / "bus.sock").string();
-  const std::string port = std::to_string(20000 + ::getpid() % 20000);
-  Process vbus({TELECOSIM_EXECUTABLE, "vbus", bus, "--socketcand", port});
-  wait_for(bus);
-  wait_for_listener(port);
+  const Process bus_process = vbus(bus, {"--socketcand", "0"});
+  const std::string port = socketcand_port(bus_process);
   CanChannel host = CanChannel::connect_unix(bus);
   const std::string decoded = (dir.path() / "decoded.txt").string();
   const std::string log = (dir.path() / "peer.log").string();
