@@ -91,35 +91,6 @@ struct ComponentInfo {
   std::map<std::string, Connector> connectors;
 };
 
-const char* kind_of(fmi2::Causality c) {
-  switch (c) {
-    case fmi2::Causality::kInput:
-      return "input";
-    case fmi2::Causality::kOutput:
-      return "output";
-    case fmi2::Causality::kParameter:
-      return "parameter";
-    case fmi2::Causality::kCalculatedParameter:
-      return "calculatedParameter";
-    default:
-      return "";
-  }
-}
-
-const char* type_element(fmi2::VariableType t) {
-  switch (t) {
-    case fmi2::VariableType::kReal:
-      return "Real";
-    case fmi2::VariableType::kInteger:
-      return "Integer";
-    case fmi2::VariableType::kBoolean:
-      return "Boolean";
-    case fmi2::VariableType::kString:
-      return "String";
-  }
-  return "";
-}
-
 class Reader {
  public:
   Reader(const SspPackage& package, std::optional<double> stop_time_s)
@@ -219,16 +190,16 @@ class Reader {
     const ScalarVariable* v = info.md.find(name);
     if (v == nullptr) f.fail(n, "connector '" + name + "' is no variable of " + info.md.model_name);
     if (info.connectors.contains(name)) f.fail(n, "a second connector named '" + name + "'");
-    if (kind != kind_of(v->causality)) {
+    if (kind != ssp::connector_kind(v->causality)) {
       f.fail(n, "kind=\"" + kind + "\" but " + name + " is a " +
                     std::string(fmi2::to_string(v->causality)) + " of the FMU");
     }
     ComponentInfo::Connector c{v, kind, std::nullopt, n};
     for (pugi::xml_node t : n.children()) {
       if (t.type() != pugi::node_element || f.ns(t) != kSsc) continue;
-      if (XmlFile::local(t) != type_element(v->type)) {
+      if (XmlFile::local(t) != ssp::type_element(v->type)) {
         f.fail(t, "connector '" + name + "' is typed " + std::string(XmlFile::local(t)) +
-                      " but the FMU's variable is " + type_element(v->type));
+                      " but the FMU's variable is " + ssp::type_element(v->type));
       }
       c.unit = unit_named(f, t, units_);
     }
@@ -272,8 +243,8 @@ class Reader {
                          : "; one end must be an output, the other an input"));
     }
     if (a.variable->type != b.variable->type) {
-      f.fail(n, start + " (" + type_element(a.variable->type) + ") and " + end + " (" +
-                    type_element(b.variable->type) + ") have different types");
+      f.fail(n, start + " (" + ssp::type_element(a.variable->type) + ") and " + end + " (" +
+                    ssp::type_element(b.variable->type) + ") have different types");
     }
     if (a.unit && b.unit && !(*a.unit == *b.unit) &&
         !n.attribute("suppressUnitConversion").as_bool(false)) {
@@ -414,9 +385,9 @@ class Reader {
     for (pugi::xml_node c : p.children())
       if (c.type() == pugi::node_element && f.ns(c) == kSsv) value = c;
     const std::string_view kind = XmlFile::local(value);
-    if (kind != type_element(v.type)) {
+    if (kind != ssp::type_element(v.type)) {
       f.fail(value, "parameter '" + std::string(p.attribute("name").value()) + "' is " +
-                        std::string(kind) + " but " + v.name + " is " + type_element(v.type));
+                        std::string(kind) + " but " + v.name + " is " + ssp::type_element(v.type));
     }
     std::string text = value.attribute("value").value();
     if (v.type == fmi2::VariableType::kReal) {

@@ -81,35 +81,6 @@ std::optional<Si> decompose(const std::string& unit) {
   return out;
 }
 
-const char* kind_of(fmi2::Causality c) {
-  switch (c) {
-    case fmi2::Causality::kInput:
-      return "input";
-    case fmi2::Causality::kOutput:
-      return "output";
-    case fmi2::Causality::kParameter:
-      return "parameter";
-    case fmi2::Causality::kCalculatedParameter:
-      return "calculatedParameter";
-    default:
-      return nullptr;
-  }
-}
-
-const char* type_name(fmi2::VariableType t) {
-  switch (t) {
-    case fmi2::VariableType::kReal:
-      return "Real";
-    case fmi2::VariableType::kInteger:
-      return "Integer";
-    case fmi2::VariableType::kBoolean:
-      return "Boolean";
-    case fmi2::VariableType::kString:
-      return "String";
-  }
-  return "Real";
-}
-
 std::string text_of(const std::variant<double, int, bool, std::string>& v) {
   if (const double* d = std::get_if<double>(&v)) return exact(*d);
   if (const int* i = std::get_if<int>(&v)) return std::to_string(*i);
@@ -194,11 +165,12 @@ void write_ssp(const Config& config, const fs::path& ssp) {
     if (!touched.empty()) {
       pugi::xml_node connectors = e.append_child("ssd:Connectors");
       for (const ScalarVariable& v : c.fmu->description().variables) {
-        if (!touched.contains(v.name) || kind_of(v.causality) == nullptr) continue;
+        if (!touched.contains(v.name) || *ssp::connector_kind(v.causality) == '\0') continue;
         pugi::xml_node k = connectors.append_child("ssd:Connector");
         k.append_attribute("name") = v.name.c_str();
-        k.append_attribute("kind") = kind_of(v.causality);
-        pugi::xml_node t = k.append_child((std::string("ssc:") + type_name(v.type)).c_str());
+        k.append_attribute("kind") = ssp::connector_kind(v.causality);
+        pugi::xml_node t =
+            k.append_child((std::string("ssc:") + ssp::type_element(v.type)).c_str());
         if (v.type == fmi2::VariableType::kReal && decompose(v.unit)) {
           t.append_attribute("unit") = v.unit.c_str();
           units[v.unit] = v.unit;
@@ -229,7 +201,8 @@ void write_ssp(const Config& config, const fs::path& ssp) {
       }
       pugi::xml_node p = params.append_child("ssv:Parameter");
       p.append_attribute("name") = var.c_str();
-      pugi::xml_node v = p.append_child((std::string("ssv:") + type_name(a.variable.type)).c_str());
+      pugi::xml_node v =
+          p.append_child((std::string("ssv:") + ssp::type_element(a.variable.type)).c_str());
       v.append_attribute("value") = value.c_str();
     }
     const std::string ssv = unique_name(used, "resources/", c.name + ".ssv");

@@ -9,6 +9,7 @@
 #include <string>
 #include <string_view>
 
+#include "telecosim/fmi2/variable.hpp"
 #include "telecosim/fmu_import/line_index.hpp"
 #include "telecosim/master/config.hpp"
 
@@ -23,6 +24,37 @@ inline constexpr std::string_view kSsm =
 /// Our annotation (type kAnnotationType): what a YAML config has beyond SSP.
 inline constexpr std::string_view kTelecosim = "https://telecosim.org/ssp/1.0";
 inline constexpr const char* kAnnotationType = "org.telecosim.master";
+
+/// The connector kind of an FMU variable's causality (empty: none fits).
+[[nodiscard]] inline const char* connector_kind(fmi2::Causality c) {
+  switch (c) {
+    case fmi2::Causality::kInput:
+      return "input";
+    case fmi2::Causality::kOutput:
+      return "output";
+    case fmi2::Causality::kParameter:
+      return "parameter";
+    case fmi2::Causality::kCalculatedParameter:
+      return "calculatedParameter";
+    default:
+      return "";
+  }
+}
+
+/// The type element (ssc:Real, ssv:Real, ...) of an FMU variable type.
+[[nodiscard]] inline const char* type_element(fmi2::VariableType t) {
+  switch (t) {
+    case fmi2::VariableType::kReal:
+      return "Real";
+    case fmi2::VariableType::kInteger:
+      return "Integer";
+    case fmi2::VariableType::kBoolean:
+      return "Boolean";
+    case fmi2::VariableType::kString:
+      return "String";
+  }
+  return "Real";
+}
 
 /// The root element each SSP file must have, and its structure.
 enum class Document { kSystemStructure, kParameterSet, kParameterMapping };
