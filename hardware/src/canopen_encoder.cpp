@@ -1,5 +1,7 @@
 #include "telecosim/hardware/canopen_encoder.hpp"
 
+#include "telecosim/hardware/machine_fault.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -72,8 +74,7 @@ bool CanopenEncoder::check(bool ok, std::size_t k, FrameError error) {
 
 void CanopenEncoder::go_stale(const char* what, std::uint32_t age_us, std::uint32_t limit_us) {
   state_ = State::kStale;
-  stale_reason_ = std::string(what) + " " + std::to_string((age_us + 500) / 1000) +
-                  " ms old, limit " + std::to_string((limit_us + 500) / 1000) + " ms";
+  stale_reason_ = stale_detail(what, age_us, limit_us);
 }
 
 void CanopenEncoder::receive(const CanMessage& m) {

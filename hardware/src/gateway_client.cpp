@@ -24,8 +24,6 @@ const char* state_name(MachineState s) {
   return "unknown";
 }
 
-std::string ms(std::uint32_t us) { return std::to_string((us + 500) / 1000) + " ms"; }
-
 }  // namespace
 
 const char* message_name(GatewayMessage message) {
@@ -168,16 +166,15 @@ std::vector<CanMessage> GatewayClient::process(std::uint32_t elapsed_us) {
     Expected& e = expected_[k];
     e.age_us += elapsed_us;
     if (e.seen && e.age_us > config_.feedback_timeout_us) {
-      latch(MachineFault::kStaleFeedback,
-            std::string(message_name(static_cast<GatewayMessage>(k))) + " " + ms(e.age_us) +
-                " old, limit " + ms(config_.feedback_timeout_us));
+      latch(MachineFault::kStaleFeedback, stale_detail(message_name(static_cast<GatewayMessage>(k)),
+                                                       e.age_us, config_.feedback_timeout_us));
     }
   }
   if (enabled_ && !confirmed_) {
     since_enable_us_ += elapsed_us;
     if (since_enable_us_ > config_.enable_timeout_us) {
       latch(MachineFault::kNotEnabled,
-            "no status reporting 'enabled' within " + ms(config_.enable_timeout_us) +
+            "no status reporting 'enabled' within " + milliseconds(config_.enable_timeout_us) +
                 " of the enable request; the gateway reports '" + state_name(status_.state) + "'");
     }
   }

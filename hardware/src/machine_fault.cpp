@@ -28,4 +28,10 @@ std::string FaultReport::text() const {
   return t;
 }
 
+std::string milliseconds(std::uint32_t us) { return std::to_string((us + 500) / 1000) + " ms"; }
+
+std::string stale_detail(const std::string& what, std::uint32_t age_us, std::uint32_t limit_us) {
+  return what + " " + milliseconds(age_us) + " old, limit " + milliseconds(limit_us);
+}
+
 }  // namespace telecosim::hardware

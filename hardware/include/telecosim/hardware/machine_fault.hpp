@@ -4,6 +4,7 @@
 /// `fault_code` and its name, with the detail that says which message, how
 /// old or how many times (docs/can-protocol.md, "Faults").
 
+#include <cstdint>
 #include <string>
 
 namespace telecosim::hardware {
@@ -28,5 +29,11 @@ struct FaultReport {
   std::string detail;
   [[nodiscard]] std::string text() const;
 };
+
+/// "WHAT 101 ms old, limit 100 ms": the detail of every stale message.
+[[nodiscard]] std::string stale_detail(const std::string& what, std::uint32_t age_us,
+                                       std::uint32_t limit_us);
+/// Microseconds as whole milliseconds, rounded: "200 ms".
+[[nodiscard]] std::string milliseconds(std::uint32_t us);
 
 }  // namespace telecosim::hardware
