@@ -20,22 +20,11 @@ import time
 import can
 
 
-def crc8(data):
-    crc = 0xFF
-    for byte in data:
-        crc ^= byte
-        for _ in range(8):
-            crc = ((crc << 1) ^ 0x1D) & 0xFF if crc & 0x80 else (crc << 1) & 0xFF
-    return crc ^ 0xFF
-
-
 def command_frames(counter):
-    frames = []
-    for index in (0, 1):
-        data = [counter | (index << 6)] + ([0] * 6 if index == 0 else [0] + [0x80] * 5)
-        data.append(crc8(list((0x0CEF8027).to_bytes(4, "little")) + data))
-        frames.append(can.Message(arbitration_id=0x0CEF8027, is_extended_id=True, data=data))
-    return frames
+    """Two command frames of one cycle (their contents do not matter here:
+    the ECU answers every SYNC, and the cycle's cost is the transport's)."""
+    return [can.Message(arbitration_id=0x0CEF8027, is_extended_id=True,
+                        data=[counter | (index << 6)] + [0] * 7) for index in (0, 1)]
 
 
 def cycles(bus, count):

@@ -14,8 +14,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "telecosim/contract/axis_contract.hpp"
 #include "telecosim/commissioning/exact_number.hpp"
+#include "telecosim/contract/axis_contract.hpp"
 #include "telecosim/fmu_import/instance.hpp"
 #include "telecosim/master/trial_engine.hpp"
 

@@ -97,6 +97,19 @@ struct Scratch {
   }
 };
 
+/// An XML declaration and the root element `root`, its namespace declared
+/// by `xmlns`, version 1.0 (every SSP file's root has one).
+pugi::xml_node start_document(pugi::xml_document& doc, const char* root, const char* xmlns,
+                              std::string_view ns) {
+  pugi::xml_node decl = doc.append_child(pugi::node_declaration);
+  decl.append_attribute("version") = "1.0";
+  decl.append_attribute("encoding") = "UTF-8";
+  pugi::xml_node r = doc.append_child(root);
+  r.append_attribute(xmlns) = std::string(ns).c_str();
+  r.append_attribute("version") = "1.0";
+  return r;
+}
+
 void save(const pugi::xml_document& doc, const fs::path& file) {
   if (!doc.save_file(file.c_str(), "  ", pugi::format_default, pugi::encoding_utf8)) {
     throw fmu_import::FmuError("cannot write " + file.string());
@@ -123,13 +136,9 @@ void write_ssp(const Config& config, const fs::path& ssp) {
   std::map<fs::path, std::string> fmu_names;
 
   pugi::xml_document doc;
-  pugi::xml_node decl = doc.append_child(pugi::node_declaration);
-  decl.append_attribute("version") = "1.0";
-  decl.append_attribute("encoding") = "UTF-8";
-  pugi::xml_node root = doc.append_child("ssd:SystemStructureDescription");
-  root.append_attribute("xmlns:ssd") = std::string(ssp::kSsd).c_str();
+  pugi::xml_node root =
+      start_document(doc, "ssd:SystemStructureDescription", "xmlns:ssd", ssp::kSsd);
   root.append_attribute("xmlns:ssc") = std::string(ssp::kSsc).c_str();
-  root.append_attribute("version") = "1.0";
   const std::string name = config.file.stem().string();
   root.append_attribute("name") = name.c_str();
   root.append_attribute("generationTool") = "telecosim";
@@ -182,12 +191,7 @@ void write_ssp(const Config& config, const fs::path& ssp) {
     // into the archive, and the values point at them (relative to the SSD,
     // as a YAML config's are relative to the YAML file).
     pugi::xml_document set;
-    pugi::xml_node sd = set.append_child(pugi::node_declaration);
-    sd.append_attribute("version") = "1.0";
-    sd.append_attribute("encoding") = "UTF-8";
-    pugi::xml_node ps = set.append_child("ssv:ParameterSet");
-    ps.append_attribute("xmlns:ssv") = std::string(ssp::kSsv).c_str();
-    ps.append_attribute("version") = "1.0";
+    pugi::xml_node ps = start_document(set, "ssv:ParameterSet", "xmlns:ssv", ssp::kSsv);
     ps.append_attribute("name") = c.name.c_str();
     pugi::xml_node params = ps.append_child("ssv:Parameters");
     for (const Assignment& a : c.assignments) {

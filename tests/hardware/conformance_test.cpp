@@ -239,9 +239,9 @@ class DocumentEcu {
     half_.reset();
     c.drive[6] = static_cast<std::int8_t>(f.data[1]);
     c.sync = syncs_;
-    cycles_.push_back(c);  // what a listener on the bus sees
+    cycles_.push_back(c);                          // what a listener on the bus sees
     if (active(Injection::kCommandsLost)) return;  // ... but the gateway does not
-    if (last_counter_ == counter) return;  // "a repeated counter is stale"
+    if (last_counter_ == counter) return;          // "a repeated counter is stale"
     last_counter_ = counter;
     since_command_s_ = 0;
     const bool at_rest = std::all_of(c.drive.begin(), c.drive.end(), [](auto d) { return d == 0; });

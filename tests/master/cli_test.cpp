@@ -138,7 +138,7 @@ TEST(Cli, SignalsEndTheRunWithEveryCompletedStepKept) {
     kill(run.pid, sig);
     EXPECT_EQ(run.wait(), 130) << run.log;
     const CsvTable t = read_csv(out);  // throws on a torn row
-    ASSERT_GE(t.rows(), 1u);  // the signal may come before the first step: the initial row
+    ASSERT_GE(t.rows(), 1u);           // the signal may come before the first step: the initial row
     // Rows are every 7th step: the step count output says so.
     const auto& steps = t.column("a.step_count");
     for (std::size_t k = 0; k < steps.size(); ++k) ASSERT_EQ(steps[k], 7.0 * k);

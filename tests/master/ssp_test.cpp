@@ -34,7 +34,8 @@ std::string slurp(const fs::path& p) {
 bool short_tests() { return std::getenv("TELECOSIM_SHORT_TESTS") != nullptr; }
 
 /// The examples folder copied with this build's FMUs in place of
-/// ../build/default/fmus (../../ from the subfolders) (relative gains and trajectory files still resolve).
+/// ../build/default/fmus (../../ from the subfolders) (relative gains and trajectory files still
+/// resolve).
 fs::path examples_copy(const TempDir& dir) {
   const fs::path to = dir.path() / "examples";
   fs::copy(TELECOSIM_EXAMPLES_DIR, to, fs::copy_options::recursive);

@@ -26,7 +26,8 @@ void unzip(const std::filesystem::path& archive, const std::filesystem::path& in
                                                         const std::string& name);
 
 /// Write a zip archive of `entries` (name inside the archive, file on disk),
-/// in the order given: deflated, except archives (.fmu, .ssp, .zip), stored. @throws FmuError naming the archive.
+/// in the order given: deflated, except archives (.fmu, .ssp, .zip), stored. @throws FmuError
+/// naming the archive.
 void write_zip(const std::filesystem::path& archive,
                const std::vector<std::pair<std::string, std::filesystem::path>>& entries);
 
