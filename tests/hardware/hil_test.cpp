@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <thread>
 
@@ -333,10 +334,14 @@ TEST(HardwareInTheLoop, AKilledEcuFaultsCommandsNeutralAndKeepsTheResults) {
   listen.join();
   std::stringstream output;
   output << std::ifstream(log).rdbuf();
-  EXPECT_NE(output.str().find("machine fault, neutral sent: stale feedback (no answer from the "
-                              "gateway to 2 SYNCs in a row, 500 ms each (response_timeout_s)) "
-                              "[fault_code 1]"),
-            std::string::npos)
+  // Silence from every node; the first to miss two SYNCs in a row is named:
+  // the gateway, or an encoder whose frames the ECU had not sent yet when it
+  // died mid-answer.
+  EXPECT_TRUE(std::regex_search(
+      output.str(),
+      std::regex("machine fault, neutral sent: (stale feedback|basket encoder|winch encoder) "
+                 "\\(no answer from the (gateway|basket encoder|winch encoder) to 2 SYNCs in a "
+                 "row, 500 ms each \\(response_timeout_s\\)\\) \\[fault_code [145]\\]")))
       << output.str();
   const master::CsvTable t = master::read_csv(csv);  // whole rows only
   EXPECT_GT(t.rows(), 50u);
