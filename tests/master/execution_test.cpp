@@ -158,8 +158,9 @@ TEST(Execution, RealTimePacingWaitsForTheClock) {
   RunOptions options;
   options.real_time_factor = 10.0;  // 1 s simulated in 0.1 s of wall time
   const RunResult r = run_config(dir, chain("jacobi"), options);
+  // Pacing only ever waits: a paced run cannot end before its simulated
+  // time / factor, however loaded the machine.
   EXPECT_GE(r.report.wall_time_s, 0.099);
-  EXPECT_GE(r.report.deadline_misses, 0);
 }
 
 }  // namespace
