@@ -30,11 +30,22 @@ add_library(telecosim_fmu_import STATIC
   src/fmu_import/model_description.cpp
   src/fmu_import/archive.cpp
   src/fmu_import/fmu.cpp
+  src/fmu_import/host_process.cpp
   src/fmu_import/instance.cpp)
 add_library(telecosim::fmu_import ALIAS telecosim_fmu_import)
 target_link_libraries(telecosim_fmu_import
   PUBLIC telecosim::fmi2_headers telecosim::fmu_framework
   PRIVATE pugixml::static libzip::zip ${CMAKE_DL_LIBS})
 telecosim_warnings(telecosim_fmu_import)
+
+# The child process that runs an isolated FMU instance (isolation: process).
+add_executable(telecosim_fmu_host src/fmu_host/main.cpp)
+set_target_properties(telecosim_fmu_host PROPERTIES OUTPUT_NAME telecosim-fmu-host)
+target_link_libraries(telecosim_fmu_host PRIVATE telecosim::fmi2_headers ${CMAKE_DL_LIBS})
+target_include_directories(telecosim_fmu_host PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+telecosim_warnings(telecosim_fmu_host)
+add_dependencies(telecosim_fmu_import telecosim_fmu_host)
+set_source_files_properties(src/fmu_import/host_process.cpp PROPERTIES
+  COMPILE_DEFINITIONS TELECOSIM_FMU_HOST_PATH="$<TARGET_FILE:telecosim_fmu_host>")
 
 add_subdirectory(examples)

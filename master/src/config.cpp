@@ -98,11 +98,29 @@ Config read_config(const fs::path& file) {
       r.fail(entry.first, "component name '" + comp.name + "' must be non-empty without '.'");
     }
     names.insert(comp.name);
-    r.keys(entry.second, "component '" + comp.name + "'", {"fmu", "parameters"});
+    r.keys(entry.second, "component '" + comp.name + "'",
+           {"fmu", "parameters", "isolation", "call_timeout_s"});
     if (!entry.second["fmu"]) r.fail(entry.second, "component '" + comp.name + "' has no 'fmu'");
     comp.fmu = r.path(entry.second["fmu"], "fmu");
     if (!fs::exists(comp.fmu)) {
       r.fail(entry.second["fmu"], "FMU file " + comp.fmu.string() + " does not exist");
+    }
+    if (const YAML::Node iso = entry.second["isolation"]) {
+      const std::string mode = r.text(iso, "isolation");
+      if (mode == "process") {
+        comp.isolation = fmu_import::Isolation::kProcess;
+      } else if (mode != "in_process") {
+        r.fail(iso, "'isolation' must be 'in_process' or 'process', got '" + mode + "'");
+      }
+    }
+    if (const YAML::Node timeout = entry.second["call_timeout_s"]) {
+      comp.call_timeout_s = r.number(timeout, "call_timeout_s");
+      if (!(comp.call_timeout_s > 0) || comp.call_timeout_s > 1e6) {
+        r.fail(timeout, "'call_timeout_s' must be in (0, 1e6] s");
+      }
+      if (comp.isolation != fmu_import::Isolation::kProcess) {
+        r.fail(timeout, "'call_timeout_s' applies only with 'isolation: process'");
+      }
     }
     if (const YAML::Node p = entry.second["parameters"]) {
       if (!p.IsMap()) r.fail(p, "'parameters' must be a mapping");

@@ -51,10 +51,11 @@ std::variant<double, int, bool, std::string> typed(const ScalarVariable& v, cons
 
 }  // namespace
 
-std::shared_ptr<const fmu_import::Fmu> FmuLibrary::load(const std::filesystem::path& file) {
+std::shared_ptr<const fmu_import::Fmu> FmuLibrary::load(const std::filesystem::path& file,
+                                                        fmu_import::Isolation isolation) {
   const std::lock_guard lock(mutex_);
-  auto& fmu = loaded_[file];
-  if (!fmu) fmu = fmu_import::Fmu::load(file);
+  auto& fmu = loaded_[{file, isolation}];
+  if (!fmu) fmu = fmu_import::Fmu::load(file, {.isolation = isolation});
   return fmu;
 }
 
@@ -66,8 +67,9 @@ System::System(const Config& config, FmuLibrary* library) : config_(config) {
     Component component;
     component.name = c.name;
     try {
-      component.fmu = fmus.load(c.fmu);
-      component.instance = std::make_unique<fmu_import::Instance>(component.fmu, c.name);
+      component.fmu = fmus.load(c.fmu, c.isolation);
+      component.instance = std::make_unique<fmu_import::Instance>(
+          component.fmu, c.name, fmu_import::InstanceOptions{.call_timeout_s = c.call_timeout_s});
     } catch (const fmu_import::FmuError& e) {
       throw ConfigError(c.origin, "component '" + c.name + "': " + e.what());
     }

@@ -12,6 +12,7 @@
 
 #include "telecosim/fmu_import/archive.hpp"
 #include "telecosim/fmu_import/error.hpp"
+#include "host_process.hpp"
 
 namespace telecosim::fmu_import {
 namespace {
@@ -59,17 +60,6 @@ void check_shared_library(const fs::path& binary, const fs::path& fmu, const std
   }
   if (h.e_shnum > 0 && h.e_shoff + std::uintmax_t{h.e_shnum} * h.e_shentsize > size)
     fail("truncated: " + std::to_string(size) + " bytes, section headers past the end");
-}
-
-template <typename F>
-void resolve(void* library, const fs::path& binary, const char* symbol, F*& slot) {
-  dlerror();
-  void* address = dlsym(library, symbol);
-  if (address == nullptr) {
-    throw FmuError(binary.string() + ": the FMU binary does not export the required function " +
-                   symbol);
-  }
-  slot = reinterpret_cast<F*>(address);
 }
 
 }  // namespace
@@ -123,47 +113,24 @@ std::shared_ptr<const Fmu> Fmu::load(const fs::path& path, const LoadOptions& op
                    real.string() + ")");
   }
   check_shared_library(binary, path, "binaries/linux64/" + id + ".so");
+  fmu->binary_ = binary;
+  fmu->isolation_ = options.isolation;
+  if (options.isolation == Isolation::kProcess) {
+    fmu->functions_ = host_process::forwarding_functions(fmu->description_.co_simulation);
+    return fmu;
+  }
   fmu->library_ = dlopen(binary.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (fmu->library_ == nullptr) {
     const char* why = dlerror();
     throw FmuError(binary.string() + ": cannot load the FMU binary: " + (why ? why : "?"));
   }
-  void* lib = fmu->library_;
   Fmi2Functions& f = fmu->functions_;
-  resolve(lib, binary, "fmi2GetTypesPlatform", f.get_types_platform);
-  resolve(lib, binary, "fmi2GetVersion", f.get_version);
-  resolve(lib, binary, "fmi2SetDebugLogging", f.set_debug_logging);
-  resolve(lib, binary, "fmi2Instantiate", f.instantiate);
-  resolve(lib, binary, "fmi2FreeInstance", f.free_instance);
-  resolve(lib, binary, "fmi2SetupExperiment", f.setup_experiment);
-  resolve(lib, binary, "fmi2EnterInitializationMode", f.enter_initialization_mode);
-  resolve(lib, binary, "fmi2ExitInitializationMode", f.exit_initialization_mode);
-  resolve(lib, binary, "fmi2Terminate", f.terminate);
-  resolve(lib, binary, "fmi2Reset", f.reset);
-  resolve(lib, binary, "fmi2GetReal", f.get_real);
-  resolve(lib, binary, "fmi2GetInteger", f.get_integer);
-  resolve(lib, binary, "fmi2GetBoolean", f.get_boolean);
-  resolve(lib, binary, "fmi2GetString", f.get_string);
-  resolve(lib, binary, "fmi2SetReal", f.set_real);
-  resolve(lib, binary, "fmi2SetInteger", f.set_integer);
-  resolve(lib, binary, "fmi2SetBoolean", f.set_boolean);
-  resolve(lib, binary, "fmi2SetString", f.set_string);
-  resolve(lib, binary, "fmi2DoStep", f.do_step);
-  resolve(lib, binary, "fmi2CancelStep", f.cancel_step);
-  resolve(lib, binary, "fmi2GetStatus", f.get_status);
-  resolve(lib, binary, "fmi2GetRealStatus", f.get_real_status);
-  resolve(lib, binary, "fmi2GetIntegerStatus", f.get_integer_status);
-  resolve(lib, binary, "fmi2GetBooleanStatus", f.get_boolean_status);
-  resolve(lib, binary, "fmi2GetStringStatus", f.get_string_status);
-  if (fmu->description_.co_simulation.can_get_and_set_fmu_state) {
-    resolve(lib, binary, "fmi2GetFMUstate", f.get_fmu_state);
-    resolve(lib, binary, "fmi2SetFMUstate", f.set_fmu_state);
-    resolve(lib, binary, "fmi2FreeFMUstate", f.free_fmu_state);
-  }
-  if (fmu->description_.co_simulation.can_serialize_fmu_state) {
-    resolve(lib, binary, "fmi2SerializedFMUstateSize", f.serialized_fmu_state_size);
-    resolve(lib, binary, "fmi2SerializeFMUstate", f.serialize_fmu_state);
-    resolve(lib, binary, "fmi2DeSerializeFMUstate", f.deserialize_fmu_state);
+  const auto& cs = fmu->description_.co_simulation;
+  if (const char* missing = resolve_fmi2_functions(
+          f, cs.can_get_and_set_fmu_state, cs.can_serialize_fmu_state,
+          [&](const char* symbol) { return dlsym(fmu->library_, symbol); })) {
+    throw FmuError(binary.string() + ": the FMU binary does not export the required function " +
+                   missing);
   }
   if (const char* version = f.get_version(); std::string_view(version ? version : "") != "2.0") {
     throw FmuError(binary.string() + ": fmi2GetVersion returns '" +

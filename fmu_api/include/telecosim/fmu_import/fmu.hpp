@@ -7,53 +7,29 @@
 #include <filesystem>
 #include <memory>
 
-#include "fmi2/fmi2FunctionTypes.h"
+#include "telecosim/fmu_import/fmi2_functions.hpp"
 #include "telecosim/fmu_import/model_description.hpp"
 
 namespace telecosim::fmu_import {
 
-/// Addresses of the fmi2 functions of one binary. The common and
-/// Co-Simulation lifecycle functions are always resolved; FMU-state and
-/// serialisation functions only when the description declares the capability
-/// (otherwise they are nullptr).
-struct Fmi2Functions {
-  fmi2GetTypesPlatformTYPE* get_types_platform = nullptr;
-  fmi2GetVersionTYPE* get_version = nullptr;
-  fmi2SetDebugLoggingTYPE* set_debug_logging = nullptr;
-  fmi2InstantiateTYPE* instantiate = nullptr;
-  fmi2FreeInstanceTYPE* free_instance = nullptr;
-  fmi2SetupExperimentTYPE* setup_experiment = nullptr;
-  fmi2EnterInitializationModeTYPE* enter_initialization_mode = nullptr;
-  fmi2ExitInitializationModeTYPE* exit_initialization_mode = nullptr;
-  fmi2TerminateTYPE* terminate = nullptr;
-  fmi2ResetTYPE* reset = nullptr;
-  fmi2GetRealTYPE* get_real = nullptr;
-  fmi2GetIntegerTYPE* get_integer = nullptr;
-  fmi2GetBooleanTYPE* get_boolean = nullptr;
-  fmi2GetStringTYPE* get_string = nullptr;
-  fmi2SetRealTYPE* set_real = nullptr;
-  fmi2SetIntegerTYPE* set_integer = nullptr;
-  fmi2SetBooleanTYPE* set_boolean = nullptr;
-  fmi2SetStringTYPE* set_string = nullptr;
-  fmi2DoStepTYPE* do_step = nullptr;
-  fmi2CancelStepTYPE* cancel_step = nullptr;
-  fmi2GetStatusTYPE* get_status = nullptr;
-  fmi2GetRealStatusTYPE* get_real_status = nullptr;
-  fmi2GetIntegerStatusTYPE* get_integer_status = nullptr;
-  fmi2GetBooleanStatusTYPE* get_boolean_status = nullptr;
-  fmi2GetStringStatusTYPE* get_string_status = nullptr;
-  fmi2GetFMUstateTYPE* get_fmu_state = nullptr;
-  fmi2SetFMUstateTYPE* set_fmu_state = nullptr;
-  fmi2FreeFMUstateTYPE* free_fmu_state = nullptr;
-  fmi2SerializedFMUstateSizeTYPE* serialized_fmu_state_size = nullptr;
-  fmi2SerializeFMUstateTYPE* serialize_fmu_state = nullptr;
-  fmi2DeSerializeFMUstateTYPE* deserialize_fmu_state = nullptr;
+/// Where an FMU's binary runs.
+enum class Isolation {
+  /// dlopen'ed into this process: no cost per call, but a crash in the FMU
+  /// is a crash of the master.
+  kInProcess,
+  /// In a child process per instance (`telecosim-fmu-host`), values through
+  /// shared memory: a crash, abort, exit or hang of the FMU becomes a named
+  /// error of that instance (docs/architecture.md, "Reliability").
+  kProcess,
 };
 
 struct LoadOptions {
   /// Where a .fmu is unpacked (into a fresh private subdirectory that is
   /// removed with the Fmu). Empty = std::filesystem::temp_directory_path().
   std::filesystem::path unpack_root;
+  /// kProcess: the binary is checked but never loaded here; functions()
+  /// forward each call to the instance's host process.
+  Isolation isolation = Isolation::kInProcess;
 };
 
 /// Owns the unpacked files and the library handle; shared by its instances
@@ -65,7 +41,8 @@ class Fmu {
   ///   malformed modelDescription.xml, a description that breaks the
   ///   standard's rules, an archive entry escaping the directory, a missing
   ///   `binaries/linux64/<modelIdentifier>.so`, a failing dlopen, a missing
-  ///   function. Nothing is left in unpack_root on failure.
+  ///   function (under kProcess the last two surface at instantiation, from
+  ///   the host). Nothing is left in unpack_root on failure.
   [[nodiscard]] static std::shared_ptr<const Fmu> load(const std::filesystem::path& path,
                                                        const LoadOptions& options = {});
 
@@ -81,6 +58,9 @@ class Fmu {
   [[nodiscard]] std::filesystem::path resources_directory() const { return root_ / "resources"; }
   /// The path given to load().
   [[nodiscard]] const std::filesystem::path& source() const { return source_; }
+  [[nodiscard]] Isolation isolation() const { return isolation_; }
+  /// `<root>/binaries/linux64/<modelIdentifier>.so`.
+  [[nodiscard]] const std::filesystem::path& binary() const { return binary_; }
 
  private:
   Fmu() = default;
@@ -88,7 +68,9 @@ class Fmu {
   std::filesystem::path source_;
   std::filesystem::path root_;
   std::filesystem::path unpacked_;  ///< non-empty if we own (and remove) root_
+  std::filesystem::path binary_;
   ModelDescription description_;
+  Isolation isolation_ = Isolation::kInProcess;
   void* library_ = nullptr;
   Fmi2Functions functions_;
 };

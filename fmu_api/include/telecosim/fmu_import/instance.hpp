@@ -28,6 +28,9 @@ struct InstanceOptions {
   bool logging_on = false;
   /// Called for every message, in addition to keeping the last ones.
   std::function<void(const LogRecord&)> on_log;
+  /// Under Isolation::kProcess: the longest one call may take before its host
+  /// process is killed and the call fails (fmi2Fatal, naming the function).
+  double call_timeout_s = 60;
 };
 
 class Instance;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "telecosim/fmu_import/fmu.hpp"
 #include "telecosim/master/sim_time.hpp"
 
 namespace telecosim::master {
@@ -41,6 +42,9 @@ struct ComponentConfig {
   std::string name;
   std::filesystem::path fmu;  ///< absolute
   std::vector<ParameterValue> parameters;
+  /// `isolation: process` runs the FMU in a host process of its own.
+  fmu_import::Isolation isolation = fmu_import::Isolation::kInProcess;
+  double call_timeout_s = 60;  ///< under process isolation, per fmi2 call
   Origin origin;
 };
 

@@ -7,6 +7,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -51,11 +52,15 @@ struct Component {
 class FmuLibrary {
  public:
   /// @throws fmu_import::FmuError as fmu_import::Fmu::load.
-  [[nodiscard]] std::shared_ptr<const fmu_import::Fmu> load(const std::filesystem::path& file);
+  [[nodiscard]] std::shared_ptr<const fmu_import::Fmu> load(
+      const std::filesystem::path& file,
+      fmu_import::Isolation isolation = fmu_import::Isolation::kInProcess);
 
  private:
   std::mutex mutex_;
-  std::map<std::filesystem::path, std::shared_ptr<const fmu_import::Fmu>> loaded_;
+  std::map<std::pair<std::filesystem::path, fmu_import::Isolation>,
+           std::shared_ptr<const fmu_import::Fmu>>
+      loaded_;
 };
 
 /// Move-only: owns the instances (index handles everywhere else).
