@@ -31,8 +31,9 @@ telecosim_add_test(fmu_api_test
     fmu_api/fmu_state_test.cpp
     fmu_api/first_order_lag_test.cpp
     fmu_api/importer_test.cpp
+    fmu_api/isolation_test.cpp
   LINK_LIBRARIES telecosim::fmu_import telecosim::fmu_framework libzip::zip
-  FMUS probe first_order_lag c_oscillator)
+  FMUS probe first_order_lag c_oscillator c_oscillator_hostile c_oscillator_abort_when_loaded)
 target_compile_definitions(fmu_api_test PRIVATE
   TELECOSIM_C_OSCILLATOR_NO_DO_STEP_SO="$<TARGET_FILE:c_oscillator_no_do_step>")
 add_dependencies(fmu_api_test c_oscillator_no_do_step)
@@ -82,7 +83,7 @@ target_compile_definitions(ssp_test PRIVATE
 telecosim_add_test(cli_test
   SOURCES master/cli_test.cpp
   LINK_LIBRARIES telecosim::master
-  FMUS first_order_lag joint_controller reference)
+  FMUS first_order_lag joint_controller reference c_oscillator_hostile c_oscillator_abort_when_loaded)
 target_include_directories(cli_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/commissioning)
 add_dependencies(cli_test telecosim)
 target_compile_definitions(cli_test PRIVATE TELECOSIM_EXECUTABLE="$<TARGET_FILE:telecosim>")

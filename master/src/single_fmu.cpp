@@ -44,9 +44,9 @@ void check_inputs(const CsvTable& table, const std::filesystem::path& file) {
 
 std::int64_t simulate_single(const SingleFmuRun& run) {
   using fmu_import::Instance;
-  const auto fmu = fmu_import::Fmu::load(run.fmu);
+  const auto fmu = fmu_import::Fmu::load(run.fmu, {.isolation = run.isolation});
   const auto& md = fmu->description();
-  Instance instance(fmu, md.model_name);
+  Instance instance(fmu, md.model_name, {.call_timeout_s = run.call_timeout_s});
 
   std::vector<std::string> input_names;
   for (const auto& v : md.variables) {

@@ -509,7 +509,21 @@ void Reader::master_annotation(pugi::xml_node root) {
     if (n.type() != pugi::node_element) continue;
     if (f.ns(n) != ssp::kTelecosim) f.fail(n, "not an element of " + std::string(ssp::kTelecosim));
     const std::string_view what = XmlFile::local(n);
-    if (what == "Event") {
+    if (what == "Isolation") {
+      // A component run in a host process (`isolation: process`).
+      attributes(n, {"component", "callTimeout"}, {"component"});
+      const std::string name = n.attribute("component").value();
+      const auto c = std::find_if(config_.components.begin(), config_.components.end(),
+                                  [&](const ComponentConfig& k) { return k.name == name; });
+      if (c == config_.components.end())
+        f.fail(n, "isolation of '" + name + "', no element of the system");
+      c->isolation = fmu_import::Isolation::kProcess;
+      if (n.attribute("callTimeout")) {
+        c->call_timeout_s = number(n, "callTimeout");
+        if (!(c->call_timeout_s > 0) || c->call_timeout_s > 1e6)
+          f.fail(n, "callTimeout must be in (0, 1e6] s");
+      }
+    } else if (what == "Event") {
       attributes(n, {"time", "kind", "variable", "value", "duration"},
                  {"time", "kind", "variable", "value"});
       EventConfig e;

@@ -272,6 +272,12 @@ void write_ssp(const Config& config, const fs::path& ssp) {
     for (const std::string& o : config.order) order += (order.empty() ? "" : " ") + o;
     master.append_attribute("order") = order.c_str();
   }
+  for (const ComponentConfig& c : config.components) {
+    if (c.isolation != fmu_import::Isolation::kProcess) continue;
+    pugi::xml_node n = master.append_child("tcs:Isolation");
+    n.append_attribute("component") = c.name.c_str();
+    n.append_attribute("callTimeout") = exact(c.call_timeout_s).c_str();
+  }
   for (const EventConfig& ev : config.events) {
     pugi::xml_node n = master.append_child("tcs:Event");
     n.append_attribute("time") = seconds(ev.time).c_str();

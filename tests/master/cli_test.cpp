@@ -197,6 +197,70 @@ TEST(Cli, AResultsFileTheDiskRefusesStopsTheRunWithAnError) {
   EXPECT_THAT(r.output, HasSubstr("/dev/full: cannot write the results: No space left on device"));
 }
 
+TEST(Cli, AnIsolatedComponentThatCrashesEndsTheRunWithANamedErrorAndItsResultsKept) {
+  // c_oscillator_hostile misbehaves in the step at t = 0.5 s, beside a lag
+  // FMU in-process: the run stops there with exit 1, the CSV keeps the 51
+  // rows up to t = 0.5 s, which still follow x = cos(2t).
+  const std::pair<int, const char*> faults[] = {
+      {1, "was killed by signal 11 (SIGSEGV: Segmentation fault) during fmi2DoStep"},
+      {2, "was killed by signal 6 (SIGABRT: Aborted) during fmi2DoStep"},
+      {3, "was killed by signal 8 (SIGFPE: Floating point exception) during fmi2DoStep"},
+      {4, "fmi2DoStep of 'osc' did not return within 1 s (call_timeout_s)"},
+      {5, "exited with status 3 during fmi2DoStep"}};
+  for (const auto& [fault, what] : faults) {
+    SCOPED_TRACE(fault);
+    TempDir dir;
+    const auto config = dir.write(
+        "hostile.yaml",
+        "simulation: {stop_time_s: 1, step_size_s: 0.01}\n"
+        "components:\n"
+        "  osc:\n"
+        "    fmu: " TELECOSIM_C_OSCILLATOR_HOSTILE_FMU "\n"
+        "    isolation: process\n"
+        "    call_timeout_s: 1\n"
+        "    parameters: {fault: " +
+            std::to_string(fault) +
+            ", fault_time: 0.5}\n"
+            "  a:\n    fmu: " +
+            test::lag() + "\nrecord: {file: r.csv, variables: [osc.x, a.y]}\n");
+    const Result r = telecosim({"run", config.string()}, dir);
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_THAT(r.output, HasSubstr("error: at t = 0.500000 s: fmi2DoStep of 'osc' "
+                                    "(HostileOscillator) returned fmi2Fatal: "));
+    EXPECT_THAT(r.output, HasSubstr(what));
+    const CsvTable t = read_csv(dir.path() / "r.csv");
+    ASSERT_EQ(t.rows(), 51u);
+    for (std::size_t k = 0; k < t.rows(); ++k)
+      ASSERT_NEAR(t.column("osc.x")[k], std::cos(2 * t.column("time")[k]), 1e-12) << k;
+  }
+  // In-process, the same FMU would take telecosim down with it; an FMU whose
+  // binary aborts as it loads is named at instantiation.
+  TempDir dir;
+  const auto config =
+      dir.write("abort.yaml", "simulation: {stop_time_s: 1, step_size_s: 0.01}\ncomponents:\n"
+                              "  osc: {fmu: " TELECOSIM_C_OSCILLATOR_ABORT_WHEN_LOADED_FMU
+                              ", isolation: process}\n");
+  for (const char* verb : {"run", "validate"}) {
+    const Result r = telecosim({verb, config.string()}, dir);
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_THAT(r.output, HasSubstr("abort.yaml:3: component 'osc': "));
+    EXPECT_THAT(r.output, HasSubstr("was killed by signal 6 (SIGABRT: Aborted) during "
+                                    "fmi2Instantiate"));
+  }
+  const Result inspected = telecosim(
+      {"inspect", "--isolation", "process", TELECOSIM_C_OSCILLATOR_ABORT_WHEN_LOADED_FMU}, dir);
+  EXPECT_EQ(inspected.exit_code, 1);
+  EXPECT_THAT(inspected.output, HasSubstr("fault_time"));  // the description is still listed
+  EXPECT_THAT(inspected.output, HasSubstr("(SIGABRT: Aborted) during fmi2Instantiate"));
+  const Result simulated = telecosim({"simulate", TELECOSIM_C_OSCILLATOR_HOSTILE_FMU, "--isolation",
+                                      "process", "--set", "fault=1", "--set", "fault_time=0.3",
+                                      "--output", (dir.path() / "s.csv").string()},
+                                     dir);
+  EXPECT_EQ(simulated.exit_code, 1);
+  EXPECT_THAT(simulated.output, HasSubstr("(SIGSEGV: Segmentation fault) during fmi2DoStep"));
+  EXPECT_EQ(read_csv(dir.path() / "s.csv").rows(), 31u);
+}
+
 TEST(Cli, InspectListsVariables) {
   TempDir dir;
   const Result r = telecosim({"inspect", TELECOSIM_FIRST_ORDER_LAG_FMU}, dir);

@@ -136,6 +136,23 @@ TEST(Config, ValuesOutOfRangeAndOddYamlNameTheFileAndLine) {
   EXPECT_THAT(error_of("# nothing but a comment\n"), HasSubstr("empty document"));
 }
 
+TEST(Config, IsolationIsReadAndBadValuesAreNamed) {
+  TempDir dir;
+  const Config c = load_config(dir.write(
+      "c.yaml", header() + "components:\n  a: {fmu: " + test::lag() +
+                    ", isolation: process, call_timeout_s: 2.5}\n  b: {fmu: " + test::lag() + "}\n"));
+  EXPECT_EQ(c.components[0].isolation, fmu_import::Isolation::kProcess);
+  EXPECT_EQ(c.components[0].call_timeout_s, 2.5);
+  EXPECT_EQ(c.components[1].isolation, fmu_import::Isolation::kInProcess);
+  const std::string lag = "components:\n  a:\n    fmu: " + test::lag() + "\n";
+  EXPECT_THAT(error_of(header() + lag + "    isolation: thread\n"),
+              HasSubstr("c.yaml:5: 'isolation' must be 'in_process' or 'process', got 'thread'"));
+  EXPECT_THAT(error_of(header() + lag + "    isolation: process\n    call_timeout_s: 0\n"),
+              HasSubstr("c.yaml:6: 'call_timeout_s' must be in (0, 1e6] s"));
+  EXPECT_THAT(error_of(header() + lag + "    call_timeout_s: 5\n"),
+              HasSubstr("c.yaml:5: 'call_timeout_s' applies only with 'isolation: process'"));
+}
+
 TEST(Config, AParameterNamingAFileThatIsNotThereIsAnErrorBeforeTheRun) {
   const std::string text = header() +
                            "components:\n  r:\n    fmu: " + std::string(TELECOSIM_REFERENCE_FMU) +

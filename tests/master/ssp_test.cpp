@@ -226,6 +226,31 @@ std::vector<std::pair<std::string, std::string>> hand_files(const std::string& s
           {"resources/override.ssv", kOverrideSsv}};
 }
 
+TEST(Ssp, IsolatedComponentsKeepTheirIsolationAndTheirResults) {
+  // The twin (60 variables) and a controller in host processes give the
+  // in-process run's results bit for bit; the SSP keeps the choice.
+  TempDir dir;
+  const fs::path examples = examples_copy(dir);
+  Config in_process = load_config(examples / "step_response.yaml");
+  in_process.stop_time = from_seconds(short_tests() ? 0.1 : 0.5);
+  Config isolated = in_process;
+  for (ComponentConfig& c : isolated.components) {
+    if (c.name == "reference") continue;
+    c.isolation = fmu_import::Isolation::kProcess;
+    c.call_timeout_s = 120;
+  }
+  expect_bit_identical(run_to_table(in_process), run_to_table(isolated), "isolated");
+  const fs::path ssp = dir.path() / "isolated.ssp";
+  write_ssp(isolated, ssp);
+  SspPackage package(ssp);
+  const Config back = read_ssp(package);
+  ASSERT_EQ(back.components.size(), isolated.components.size());
+  for (std::size_t k = 0; k < back.components.size(); ++k) {
+    EXPECT_EQ(back.components[k].isolation, isolated.components[k].isolation) << k;
+    EXPECT_EQ(back.components[k].call_timeout_s, isolated.components[k].call_timeout_s) << k;
+  }
+}
+
 TEST(Ssp, AHandWrittenSystemRunsWithTheParametersItsSetsAndMappingsGive) {
   TempDir dir;
   SspPackage package(pack(dir, "chain", hand_files()));

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "telecosim/fmu_import/fmu.hpp"
 #include "telecosim/master/sim_time.hpp"
 
 namespace telecosim::master {
@@ -22,6 +23,9 @@ struct SingleFmuRun {
   SimDuration step_size{0};
   std::vector<std::string> assignments;  ///< "variable=value", set before initialisation
   std::filesystem::path output;          ///< every output, one row per step
+  /// kProcess: the FMU runs in a host process (`--isolation process`).
+  fmu_import::Isolation isolation = fmu_import::Isolation::kInProcess;
+  double call_timeout_s = 60;
 };
 
 /// @return the number of steps run. @throws std::exception with the reason.
