@@ -7,6 +7,14 @@ get_target_property(lag_fmu_file first_order_lag_fmu FMU_FILE)
 target_compile_definitions(fmi_overhead_bench PRIVATE TELECOSIM_PROBE_FMU="${probe_fmu_file}"
                                                       TELECOSIM_FIRST_ORDER_LAG_FMU="${lag_fmu_file}")
 
+add_executable(isolation_bench isolation_bench.cpp)
+target_link_libraries(isolation_bench PRIVATE telecosim::fmu_import benchmark::benchmark)
+telecosim_warnings(isolation_bench)
+add_dependencies(isolation_bench telehandler_twin_fmu first_order_lag_fmu)
+get_target_property(twin_fmu_file telehandler_twin_fmu FMU_FILE)
+target_compile_definitions(isolation_bench PRIVATE TELECOSIM_FIRST_ORDER_LAG_FMU="${lag_fmu_file}"
+                                                   TELECOSIM_TELEHANDLER_TWIN_FMU="${twin_fmu_file}")
+
 add_executable(controller_bench controller_bench.cpp)
 target_link_libraries(controller_bench PRIVATE telecosim::controller benchmark::benchmark)
 telecosim_warnings(controller_bench)

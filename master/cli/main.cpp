@@ -299,8 +299,9 @@ int main(int argc, char** argv) {
       "inspect", "list an FMU's variables and capabilities, or an .ssp system's contents");
   inspect_cmd->add_option("fmu", fmu_path, ".fmu file, unpacked directory or .ssp")->required();
   auto inspect_isolation = telecosim::fmu_import::Isolation::kInProcess;
-  add_isolation_option(inspect_cmd, inspect_isolation,
-                       "process: never load the binary here; instantiate it once in a host process");
+  add_isolation_option(
+      inspect_cmd, inspect_isolation,
+      "process: never load the binary here; instantiate it once in a host process");
 
   SingleFmuRun single;
   double single_start = 0, single_stop = 1, single_step = 0.01;

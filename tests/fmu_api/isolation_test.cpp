@@ -68,7 +68,8 @@ std::vector<std::string> probe_run(Isolation isolation) {
     seen.push_back(std::to_string(i.get_integer(count)) + (i.get_boolean(flag) ? " on" : " off"));
   }
   seen.push_back(i.get_string(i.value_reference("label", VariableType::kString)));
-  seen.push_back(std::to_string(i.get_integer(i.value_reference("int_limit", VariableType::kInteger))));
+  seen.push_back(
+      std::to_string(i.get_integer(i.value_reference("int_limit", VariableType::kInteger))));
   seen.push_back(i.get_string(i.value_reference("resource_directory", VariableType::kString)));
   i.terminate();
   return seen;
@@ -202,12 +203,15 @@ INSTANTIATE_TEST_SUITE_P(
         Hostile{1,
                 "the host process of 'osc' was killed by signal 11 \\(SIGSEGV: Segmentation "
                 "fault\\) during fmi2DoStep"},
-        Hostile{2, "the host process of 'osc' was killed by signal 6 \\(SIGABRT: Aborted\\) "
-                   "during fmi2DoStep"},
-        Hostile{3, "the host process of 'osc' was killed by signal 8 \\(SIGFPE: Floating point "
-                   "exception\\) during fmi2DoStep"},
-        Hostile{4, "fmi2DoStep of 'osc' did not return within 2 s \\(call_timeout_s\\): its host "
-                   "process was killed"},
+        Hostile{2,
+                "the host process of 'osc' was killed by signal 6 \\(SIGABRT: Aborted\\) "
+                "during fmi2DoStep"},
+        Hostile{3,
+                "the host process of 'osc' was killed by signal 8 \\(SIGFPE: Floating point "
+                "exception\\) during fmi2DoStep"},
+        Hostile{4,
+                "fmi2DoStep of 'osc' did not return within 2 s \\(call_timeout_s\\): its host "
+                "process was killed"},
         Hostile{5, "the host process of 'osc' exited with status 3 during fmi2DoStep"}),
     fault_name);
 

@@ -210,19 +210,20 @@ TEST(Cli, AnIsolatedComponentThatCrashesEndsTheRunWithANamedErrorAndItsResultsKe
   for (const auto& [fault, what] : faults) {
     SCOPED_TRACE(fault);
     TempDir dir;
-    const auto config = dir.write(
-        "hostile.yaml",
-        "simulation: {stop_time_s: 1, step_size_s: 0.01}\n"
-        "components:\n"
-        "  osc:\n"
-        "    fmu: " TELECOSIM_C_OSCILLATOR_HOSTILE_FMU "\n"
-        "    isolation: process\n"
-        "    call_timeout_s: 1\n"
-        "    parameters: {fault: " +
-            std::to_string(fault) +
-            ", fault_time: 0.5}\n"
-            "  a:\n    fmu: " +
-            test::lag() + "\nrecord: {file: r.csv, variables: [osc.x, a.y]}\n");
+    const auto config =
+        dir.write("hostile.yaml",
+                  "simulation: {stop_time_s: 1, step_size_s: 0.01}\n"
+                  "components:\n"
+                  "  osc:\n"
+                  "    fmu: " TELECOSIM_C_OSCILLATOR_HOSTILE_FMU
+                  "\n"
+                  "    isolation: process\n"
+                  "    call_timeout_s: 1\n"
+                  "    parameters: {fault: " +
+                      std::to_string(fault) +
+                      ", fault_time: 0.5}\n"
+                      "  a:\n    fmu: " +
+                      test::lag() + "\nrecord: {file: r.csv, variables: [osc.x, a.y]}\n");
     const Result r = telecosim({"run", config.string()}, dir);
     EXPECT_EQ(r.exit_code, 1) << r.output;
     EXPECT_THAT(r.output, HasSubstr("error: at t = 0.500000 s: fmi2DoStep of 'osc' "
@@ -236,10 +237,10 @@ TEST(Cli, AnIsolatedComponentThatCrashesEndsTheRunWithANamedErrorAndItsResultsKe
   // In-process, the same FMU would take telecosim down with it; an FMU whose
   // binary aborts as it loads is named at instantiation.
   TempDir dir;
-  const auto config =
-      dir.write("abort.yaml", "simulation: {stop_time_s: 1, step_size_s: 0.01}\ncomponents:\n"
-                              "  osc: {fmu: " TELECOSIM_C_OSCILLATOR_ABORT_WHEN_LOADED_FMU
-                              ", isolation: process}\n");
+  const auto config = dir.write("abort.yaml",
+                                "simulation: {stop_time_s: 1, step_size_s: 0.01}\ncomponents:\n"
+                                "  osc: {fmu: " TELECOSIM_C_OSCILLATOR_ABORT_WHEN_LOADED_FMU
+                                ", isolation: process}\n");
   for (const char* verb : {"run", "validate"}) {
     const Result r = telecosim({verb, config.string()}, dir);
     EXPECT_EQ(r.exit_code, 1) << r.output;
@@ -252,10 +253,10 @@ TEST(Cli, AnIsolatedComponentThatCrashesEndsTheRunWithANamedErrorAndItsResultsKe
   EXPECT_EQ(inspected.exit_code, 1);
   EXPECT_THAT(inspected.output, HasSubstr("fault_time"));  // the description is still listed
   EXPECT_THAT(inspected.output, HasSubstr("(SIGABRT: Aborted) during fmi2Instantiate"));
-  const Result simulated = telecosim({"simulate", TELECOSIM_C_OSCILLATOR_HOSTILE_FMU, "--isolation",
-                                      "process", "--set", "fault=1", "--set", "fault_time=0.3",
-                                      "--output", (dir.path() / "s.csv").string()},
-                                     dir);
+  const Result simulated =
+      telecosim({"simulate", TELECOSIM_C_OSCILLATOR_HOSTILE_FMU, "--isolation", "process", "--set",
+                 "fault=1", "--set", "fault_time=0.3", "--output", (dir.path() / "s.csv").string()},
+                dir);
   EXPECT_EQ(simulated.exit_code, 1);
   EXPECT_THAT(simulated.output, HasSubstr("(SIGSEGV: Segmentation fault) during fmi2DoStep"));
   EXPECT_EQ(read_csv(dir.path() / "s.csv").rows(), 31u);

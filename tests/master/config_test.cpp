@@ -140,7 +140,8 @@ TEST(Config, IsolationIsReadAndBadValuesAreNamed) {
   TempDir dir;
   const Config c = load_config(dir.write(
       "c.yaml", header() + "components:\n  a: {fmu: " + test::lag() +
-                    ", isolation: process, call_timeout_s: 2.5}\n  b: {fmu: " + test::lag() + "}\n"));
+                    ", isolation: process, call_timeout_s: 2.5}\n  b: {fmu: " + test::lag() +
+                    "}\n"));
   EXPECT_EQ(c.components[0].isolation, fmu_import::Isolation::kProcess);
   EXPECT_EQ(c.components[0].call_timeout_s, 2.5);
   EXPECT_EQ(c.components[1].isolation, fmu_import::Isolation::kInProcess);

@@ -202,7 +202,10 @@ class Runner {
         break;
       }
       case Call::kDoStep:
-        status = f_.do_step(component_, s.reals[0], s.reals[1], static_cast<fmi2Boolean>(s.integer));
+        status =
+            f_.do_step(component_, s.reals[0], s.reals[1], static_cast<fmi2Boolean>(s.integer));
+        s.prefetched = 0;
+        if (status == fmi2OK) read_ahead(s);
         break;
       case Call::kCancelStep:
         status = f_.cancel_step(component_);
@@ -214,7 +217,8 @@ class Runner {
         break;
       }
       case Call::kGetRealStatus:
-        status = f_.get_real_status(component_, static_cast<fmi2StatusKind>(s.integer), &s.reals[0]);
+        status =
+            f_.get_real_status(component_, static_cast<fmi2StatusKind>(s.integer), &s.reals[0]);
         break;
       case Call::kGetIntegerStatus: {
         fmi2Integer value = 0;
@@ -282,6 +286,39 @@ class Runner {
     return fmi2OK;
   }
 
+  /// The gets the parent sent with fmi2DoStep (host_channel.hpp); one that
+  /// fails or logs is undone (its messages dropped) for the parent to redo.
+  void read_ahead(Shared& s) {
+    std::uint64_t lists = 0;
+    std::memcpy(&lists, s.data, sizeof lists);
+    std::size_t at = sizeof lists;
+    for (std::uint64_t i = 0; i < lists && i < kMaxPrefetchLists; ++i) {
+      PrefetchList h{};
+      std::memcpy(&h, s.data + at, sizeof h);
+      at += sizeof h;
+      const auto* vr = reinterpret_cast<const fmi2ValueReference*>(s.data + at);
+      at = (at + h.count * sizeof(fmi2ValueReference) + 7) & ~std::size_t{7};
+      unsigned char* values = s.data + at;
+      at += h.count * sizeof(double);
+      const std::uint32_t log_mark = s.log_used.load();
+      const std::uint32_t dropped_mark = s.log_dropped;
+      fmi2Status status = fmi2Error;
+      if (h.call == Call::kGetReal) {
+        status = f_.get_real(component_, vr, h.count, reinterpret_cast<fmi2Real*>(values));
+      } else if (h.call == Call::kGetInteger) {
+        status = f_.get_integer(component_, vr, h.count, reinterpret_cast<fmi2Integer*>(values));
+      } else if (h.call == Call::kGetBoolean) {
+        status = f_.get_boolean(component_, vr, h.count, reinterpret_cast<fmi2Boolean*>(values));
+      }
+      if (status == fmi2OK && s.log_used.load() == log_mark && s.log_dropped == dropped_mark) {
+        s.prefetched |= 1u << i;
+      } else {
+        s.log_used.store(log_mark);
+        s.log_dropped = dropped_mark;
+      }
+    }
+  }
+
   fmi2Status state_call(Shared& s) {
     auto state = reinterpret_cast<fmi2FMUstate>(static_cast<std::uintptr_t>(s.handle));
     fmi2Status status = fmi2Error;
@@ -345,6 +382,8 @@ int main(int argc, char** argv) {
   for (;;) {
     wait_for_request(seen, parent);
     seen = channel->request.load();
+    channel->log_used.store(0);
+    channel->log_dropped = 0;
     const bool more = runner.serve();
     send_reply(seen);
     // After fmi2FreeInstance: end without running the FMU's static

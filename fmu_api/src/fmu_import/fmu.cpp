@@ -10,9 +10,9 @@
 #include <memory>
 #include <system_error>
 
+#include "host_process.hpp"
 #include "telecosim/fmu_import/archive.hpp"
 #include "telecosim/fmu_import/error.hpp"
-#include "host_process.hpp"
 
 namespace telecosim::fmu_import {
 namespace {

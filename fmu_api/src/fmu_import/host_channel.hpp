@@ -15,6 +15,16 @@
 ///
 /// Messages the FMU logs during a call are appended to `log` and replayed to
 /// the parent's logger when the call returns (or the child dies).
+///
+/// Read-ahead: with fmi2DoStep the parent sends the value references of the
+/// gets it made since the previous step (`data`: PrefetchList headers, each
+/// followed by its references and room for its values). When the step
+/// returns fmi2OK the child runs those gets too and keeps the values of each
+/// that returned fmi2OK without logging (bit i of `prefetched`); the parent
+/// answers the same gets from them until its next call to the child. A get
+/// returns the same values whenever it is made between two other calls, so
+/// this saves the round trips of the master's pattern (set inputs, step, get
+/// outputs) without changing what any call returns.
 
 #include <atomic>
 #include <cstddef>
@@ -69,21 +79,27 @@ inline constexpr std::size_t kDataBytes = std::size_t{16} << 20;
 inline constexpr int kChannelFd = 3;
 inline constexpr int kWakeFd = 4;
 
+/// Each side's fields on cache lines of their own, so that a side spinning
+/// on its counter does not slow the other's writes.
 struct Shared {
-  std::atomic<std::uint32_t> request{0};
-  std::atomic<std::uint32_t> reply{0};
-  std::atomic<std::uint32_t> child_sleeping{0};
-  std::atomic<std::uint32_t> parent_sleeping{0};
+  // Written by the parent: the request.
+  alignas(64) std::atomic<std::uint32_t> request{0};
   Call call = Call::kInstantiate;
-  std::int32_t status = 0;  ///< fmi2Status of the reply
-  std::uint64_t count = 0;  ///< value references, categories or bytes in `data`
+  std::uint64_t count = 0;   ///< value references, categories or bytes in `data`
   std::uint64_t handle = 0;  ///< an fmi2FMUstate of the child, as a number
   std::int64_t integer = 0;  ///< flags, a status kind, a Boolean or Integer result
   double reals[4] = {};
-  /// Bytes of `log` holding complete records (stored after each record, so
-  /// that a child killed mid-message leaves the earlier ones readable).
+  // Written by the child: the reply.
+  alignas(64) std::atomic<std::uint32_t> reply{0};
+  std::int32_t status = 0;  ///< fmi2Status of the reply
+  /// Bytes of `log` holding complete records of this call (stored after each
+  /// record, so that a child killed mid-message leaves the earlier ones
+  /// readable; the child clears it when a request arrives).
   std::atomic<std::uint32_t> log_used{0};
-  std::uint32_t log_dropped = 0;  ///< records that did not fit
+  std::uint32_t log_dropped = 0;  ///< records of this call that did not fit
+  std::uint32_t prefetched = 0;   ///< after fmi2DoStep: bit i, list i read ahead
+  alignas(64) std::atomic<std::uint32_t> child_sleeping{0};
+  alignas(64) std::atomic<std::uint32_t> parent_sleeping{0};
   alignas(64) unsigned char log[kLogBytes];
   alignas(64) unsigned char data[kDataBytes];
 };
@@ -96,6 +112,15 @@ struct LogRecordHeader {
   std::uint32_t category_bytes;
   std::uint32_t message_bytes;
 };
+
+/// One read-ahead get in fmi2DoStep's `data` (after a uint64 count of them):
+/// this header, `count` value references, then the values, 8-byte aligned.
+struct PrefetchList {
+  Call call;  ///< kGetReal, kGetInteger or kGetBoolean
+  std::uint32_t count;
+};
+inline constexpr std::size_t kMaxPrefetchLists = 8;
+inline constexpr std::size_t kMaxPrefetchValues = 4096;
 
 /// `data` of a value call: `count` value references, then the values
 /// (aligned for doubles).

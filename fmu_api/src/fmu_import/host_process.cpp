@@ -11,6 +11,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
@@ -84,7 +85,8 @@ class Host {
     if (memory_fd_ < 0 || ::ftruncate(memory_fd_, sizeof(Shared)) != 0) {
       return system_failed("shared memory");
     }
-    void* memory = ::mmap(nullptr, sizeof(Shared), PROT_READ | PROT_WRITE, MAP_SHARED, memory_fd_, 0);
+    void* memory =
+        ::mmap(nullptr, sizeof(Shared), PROT_READ | PROT_WRITE, MAP_SHARED, memory_fd_, 0);
     if (memory == MAP_FAILED) return system_failed("mmap");
     shared_ = new (memory) Shared;  // default-initialised: `log` and `data` stay untouched
     wake_fd_ = raise_fd(::eventfd(0, EFD_CLOEXEC | EFD_NONBLOCK));
@@ -119,8 +121,8 @@ class Host {
     sigset_t none, all;
     sigemptyset(&none);
     sigfillset(&all);
-    posix_spawnattr_setflags(&attributes,
-                             POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
+    posix_spawnattr_setflags(
+        &attributes, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
     posix_spawnattr_setpgroup(&attributes, 0);
     posix_spawnattr_setsigmask(&attributes, &none);
     posix_spawnattr_setsigdefault(&attributes, &all);
@@ -150,15 +152,42 @@ class Host {
     return false;
   }
 
+  /// A get answered from the values the child read ahead with the last
+  /// step, if it asks for exactly one of those lists. @return whether it was.
+  bool take_prefetched(Call call, const fmi2ValueReference vr[], std::size_t n, void* values,
+                       std::size_t value_bytes) {
+    if (!prefetched_) return false;
+    for (const Ahead& a : offered_) {
+      if (a.ready && a.matches(call, vr, n)) {
+        std::memcpy(values, shared_->data + a.values_at, n * value_bytes);
+        remember(call, vr, n);
+        return true;
+      }
+    }
+    return false;
+  }
+
+  /// A get made since the last step: read it ahead with the next one.
+  void remember(Call call, const fmi2ValueReference vr[], std::size_t n) {
+    if (n == 0 || n > host_channel::kMaxPrefetchValues ||
+        wanted_.size() == host_channel::kMaxPrefetchLists) {
+      return;
+    }
+    for (const Ahead& a : wanted_) {
+      if (a.matches(call, vr, n)) return;
+    }
+    wanted_.push_back({call, std::vector<fmi2ValueReference>(vr, vr + n)});
+  }
+
   /// Run `call` in the child with the arguments already in shared().
   fmi2Status call(Call call, const char* function) {
+    prefetched_ = false;  // the request overwrites `data`, the call may change outputs
+    if (call == Call::kDoStep) offer_read_ahead();
     if (dead_) {
       log(fmi2Fatal, std::string(function) + " of '" + name_ + "' not called: " + death_);
       return fmi2Fatal;
     }
     shared_->call = call;
-    shared_->log_used.store(0);
-    shared_->log_dropped = 0;
     shared_->request.store(++sequence_);
     if (shared_->child_sleeping.load() != 0) {
       ::syscall(SYS_futex, &shared_->request, FUTEX_WAKE, 1, nullptr, nullptr, 0);
@@ -167,6 +196,11 @@ class Host {
     replay_log();
     // The child's memory is the FMU's: never trust what it wrote.
     const std::int32_t status = shared_->status;
+    if (call == Call::kDoStep && status == fmi2OK) {
+      for (std::size_t i = 0; i < offered_.size(); ++i)
+        offered_[i].ready = (shared_->prefetched >> i & 1u) != 0;
+      prefetched_ = true;
+    }
     return status >= fmi2OK && status <= fmi2Pending ? static_cast<fmi2Status>(status) : fmi2Fatal;
   }
 
@@ -209,9 +243,28 @@ class Host {
   }
 
   bool system_failed(const char* what) {
-    log(fmi2Error, "cannot start the host process of '" + name_ + "': " + what + ": " +
-                       std::strerror(errno));
+    log(fmi2Error,
+        "cannot start the host process of '" + name_ + "': " + what + ": " + std::strerror(errno));
     return false;
+  }
+
+  /// Put the gets made since the last step into `data` (host_channel.hpp).
+  void offer_read_ahead() {
+    offered_ = std::move(wanted_);
+    wanted_.clear();
+    std::size_t at = sizeof(std::uint64_t);
+    for (Ahead& a : offered_) {
+      const host_channel::PrefetchList h{a.call, static_cast<std::uint32_t>(a.vrs.size())};
+      std::memcpy(shared_->data + at, &h, sizeof h);
+      at += sizeof h;
+      std::memcpy(shared_->data + at, a.vrs.data(), a.vrs.size() * sizeof(fmi2ValueReference));
+      at = (at + a.vrs.size() * sizeof(fmi2ValueReference) + 7) & ~std::size_t{7};
+      a.values_at = at;
+      a.ready = false;
+      at += a.vrs.size() * sizeof(double);
+    }
+    const std::uint64_t lists = offered_.size();
+    std::memcpy(shared_->data, &lists, sizeof lists);
   }
 
   bool answered() const { return shared_->reply.load() == sequence_; }
@@ -250,10 +303,10 @@ class Host {
         int status = 0;
         ::waitpid(pid_, &status, 0);
         pid_ = -1;
-        const std::string how = WIFSIGNALED(status) ? "was killed by " + signal_text(WTERMSIG(status))
-                                : WIFEXITED(status)
-                                    ? "exited with status " + std::to_string(WEXITSTATUS(status))
-                                    : "ended";
+        const std::string how =
+            WIFSIGNALED(status) ? "was killed by " + signal_text(WTERMSIG(status))
+            : WIFEXITED(status) ? "exited with status " + std::to_string(WEXITSTATUS(status))
+                                : "ended";
         end("the host process of '" + name_ + "' " + how + " during " + function);
         return false;
       }
@@ -279,34 +332,50 @@ class Host {
 
   /// Hand the records the child logged during the call to the parent's logger.
   void replay_log() {
-    const std::size_t used = std::min<std::size_t>(shared_->log_used.load(), host_channel::kLogBytes);
+    const std::size_t used =
+        std::min<std::size_t>(shared_->log_used.load(), host_channel::kLogBytes);
     std::size_t at = 0;
     while (at + sizeof(host_channel::LogRecordHeader) <= used) {
       host_channel::LogRecordHeader h{};
       std::memcpy(&h, shared_->log + at, sizeof h);
       at += sizeof h;
       if (std::size_t{h.category_bytes} + h.message_bytes > used - at) break;
-      const std::string category(reinterpret_cast<const char*>(shared_->log + at), h.category_bytes);
+      const std::string category(reinterpret_cast<const char*>(shared_->log + at),
+                                 h.category_bytes);
       const std::string message(reinterpret_cast<const char*>(shared_->log + at + h.category_bytes),
                                 h.message_bytes);
       at += std::size_t{h.category_bytes} + h.message_bytes;
-      const fmi2Status status =
-          h.status >= fmi2OK && h.status <= fmi2Pending ? static_cast<fmi2Status>(h.status) : fmi2Error;
+      const fmi2Status status = h.status >= fmi2OK && h.status <= fmi2Pending
+                                    ? static_cast<fmi2Status>(h.status)
+                                    : fmi2Error;
       if (callbacks_ != nullptr && callbacks_->logger != nullptr) {
-        callbacks_->logger(callbacks_->componentEnvironment, name_.c_str(), status, category.c_str(),
-                           "%s", message.c_str());
+        callbacks_->logger(callbacks_->componentEnvironment, name_.c_str(), status,
+                           category.c_str(), "%s", message.c_str());
       }
     }
     if (shared_->log_dropped > 0) {
       log(fmi2Warning, std::to_string(shared_->log_dropped) +
                            " messages of the FMU did not fit the isolation channel's log");
     }
-    shared_->log_used.store(0);
-    shared_->log_dropped = 0;
   }
+
+  /// One get to read ahead: its function, references and, once the child
+  /// has read it, where its values are in `data`.
+  struct Ahead {
+    Call call;
+    std::vector<fmi2ValueReference> vrs;
+    std::size_t values_at = 0;
+    bool ready = false;
+    bool matches(Call c, const fmi2ValueReference vr[], std::size_t n) const {
+      return c == call && n == vrs.size() && std::equal(vrs.begin(), vrs.end(), vr);
+    }
+  };
 
   const fmi2CallbackFunctions* callbacks_;
   std::string name_;
+  std::vector<Ahead> wanted_;   ///< gets since the last step
+  std::vector<Ahead> offered_;  ///< the gets sent with the last step
+  bool prefetched_ = false;     ///< offered_'s ready values are in `data`
   double timeout_s_;
   Shared* shared_ = nullptr;
   int memory_fd_ = -1;
@@ -333,11 +402,13 @@ template <typename T, Call kCall>
 fmi2Status get_values(fmi2Component c, const fmi2ValueReference vr[], std::size_t n, T values[],
                       const char* function) {
   Host& h = host(c);
+  if (h.take_prefetched(kCall, vr, n, values, sizeof(T))) return fmi2OK;
   if (!put_references(h, vr, n, n * sizeof(T), function)) return fmi2Error;
   const fmi2Status status = h.call(kCall, function);
   if ((status == fmi2OK || status == fmi2Warning) && n > 0) {
     std::memcpy(values, h.shared().data + host_channel::values_offset(n), n * sizeof(T));
   }
+  if (status == fmi2OK) h.remember(kCall, vr, n);
   return status;
 }
 
@@ -488,7 +559,8 @@ fmi2Status status_query(fmi2Component c, fmi2StatusKind kind, const char* functi
 fmi2Status get_status(fmi2Component c, const fmi2StatusKind kind, fmi2Status* value) {
   const fmi2Status status = status_query<Call::kGetStatus>(c, kind, "fmi2GetStatus");
   const std::int64_t v = host(c).shared().integer;
-  if (status == fmi2OK) *value = v >= fmi2OK && v <= fmi2Pending ? static_cast<fmi2Status>(v) : fmi2Fatal;
+  if (status == fmi2OK)
+    *value = v >= fmi2OK && v <= fmi2Pending ? static_cast<fmi2Status>(v) : fmi2Fatal;
   return status;
 }
 fmi2Status get_real_status(fmi2Component c, const fmi2StatusKind kind, fmi2Real* value) {

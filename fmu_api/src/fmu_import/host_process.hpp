@@ -21,8 +21,8 @@ namespace telecosim::fmu_import::host_process {
 /// the function, the signal, exit status or timeout through `callbacks`.
 /// @return NULL, after logging why, if the child cannot start, load the
 ///   binary or instantiate.
-[[nodiscard]] fmi2Component instantiate(const Fmu& fmu, fmi2String instance_name,
-                                        fmi2String guid, fmi2String resource_location,
+[[nodiscard]] fmi2Component instantiate(const Fmu& fmu, fmi2String instance_name, fmi2String guid,
+                                        fmi2String resource_location,
                                         const fmi2CallbackFunctions* callbacks, bool visible,
                                         bool logging_on, double call_timeout_s);
 

@@ -5,9 +5,9 @@
 #include <cstdlib>
 #include <utility>
 
+#include "host_process.hpp"
 #include "telecosim/fmu/resource_uri.hpp"
 #include "telecosim/fmu_import/error.hpp"
-#include "host_process.hpp"
 
 namespace telecosim::fmu_import {
 namespace {
@@ -29,14 +29,13 @@ Instance::Instance(std::shared_ptr<const Fmu> fmu, std::string instance_name,
       resource_uri_(fmu::path_to_file_uri(std::filesystem::absolute(fmu_->resources_directory()))),
       callbacks_{&Instance::logger_callback, std::calloc, std::free, nullptr, this} {
   const char* guid = fmu_->description().guid.c_str();
-  component_ =
-      fmu_->isolation() == Isolation::kProcess
-          ? host_process::instantiate(*fmu_, name_.c_str(), guid, resource_uri_.c_str(),
-                                      &callbacks_, false, options_.logging_on,
-                                      options_.call_timeout_s)
-          : fmu_->functions().instantiate(name_.c_str(), fmi2CoSimulation, guid,
-                                          resource_uri_.c_str(), &callbacks_, fmi2False,
-                                          options_.logging_on ? fmi2True : fmi2False);
+  component_ = fmu_->isolation() == Isolation::kProcess
+                   ? host_process::instantiate(*fmu_, name_.c_str(), guid, resource_uri_.c_str(),
+                                               &callbacks_, false, options_.logging_on,
+                                               options_.call_timeout_s)
+                   : fmu_->functions().instantiate(name_.c_str(), fmi2CoSimulation, guid,
+                                                   resource_uri_.c_str(), &callbacks_, fmi2False,
+                                                   options_.logging_on ? fmi2True : fmi2False);
   if (component_ == nullptr) {
     const std::string why = last_problem();
     throw FmuError(fmu_->source().string() + ": fmi2Instantiate of '" + name_ + "' failed" +
