@@ -17,6 +17,12 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(TELECOSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(TELECOSIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(TELECOSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TELECOSIM_FUZZ "Build the libFuzzer targets in fuzz/ (clang; implies TELECOSIM_SANITIZE)" OFF)
+if(TELECOSIM_FUZZ)
+  set(TELECOSIM_SANITIZE ON)
+  # Coverage for libFuzzer in every library the targets link.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 if(TELECOSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
@@ -55,6 +61,10 @@ if(TELECOSIM_BUILD_TESTS)
   find_package(GTest CONFIG REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
+endif()
+
+if(TELECOSIM_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 if(TELECOSIM_BUILD_BENCHMARKS)

@@ -13,9 +13,6 @@ namespace telecosim::master {
 
 namespace {
 
-/// An inputs table the interpolation can use: a time column, at least one
-/// row, finite values, strictly increasing times. @throws naming file, line
-/// and column.
 void check_inputs(const CsvTable& table, const std::filesystem::path& file) {
   const auto time = std::find(table.names.begin(), table.names.end(), "time");
   if (time == table.names.end())
@@ -42,6 +39,12 @@ void check_inputs(const CsvTable& table, const std::filesystem::path& file) {
 
 }  // namespace
 
+CsvTable read_inputs_csv(const std::filesystem::path& file) {
+  CsvTable table = read_csv(file);
+  check_inputs(table, file);
+  return table;
+}
+
 std::int64_t simulate_single(const SingleFmuRun& run) {
   using fmu_import::Instance;
   const auto fmu = fmu_import::Fmu::load(run.fmu, {.isolation = run.isolation});
@@ -55,8 +58,7 @@ std::int64_t simulate_single(const SingleFmuRun& run) {
   CsvTable table;
   std::vector<std::pair<fmi2ValueReference, std::size_t>> inputs;  // vr, column
   if (!run.inputs.empty()) {
-    table = read_csv(run.inputs);
-    check_inputs(table, run.inputs);
+    table = read_inputs_csv(run.inputs);
     const std::size_t time = table.index("time");
     for (std::size_t c = 0; c < table.names.size(); ++c) {
       if (c == time) continue;

@@ -13,11 +13,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <cstdio>
 #include <fstream>
+#include <mutex>
 #include <regex>
 #include <sstream>
 #include <thread>
@@ -301,37 +302,65 @@ TEST(HardwareInTheLoop, AKilledEcuFaultsCommandsNeutralAndKeepsTheResults) {
   // A listener on the bus, as a CAN tool would be, reading all along (a
   // client that does not read loses frames when its buffer fills).
   CanChannel listener = CanChannel::connect_unix(rig.bus);
-  std::atomic<bool> done{false};
+  std::mutex mutex;
+  std::condition_variable seen;
+  bool done = false;
   std::optional<Command> last;
-  bool moved = false;
+  int moving_cycles = 0;  // command cycles with drive on some axis
+  bool stopped = false;   // a cycle neutral, disabled, with the stop bit
   std::thread listen([&] {
     const Addresses addresses;
     Command half;
-    while (!done.load()) {
+    for (;;) {
+      {
+        const std::lock_guard lock(mutex);
+        if (done) return;
+      }
       if (!listener.wait_readable(std::chrono::milliseconds(50))) continue;
       while (std::optional<ReceivedFrame> f = listener.read()) {
         FrameError error{};
-        if (decode_command_frame(f->message, addresses, half, &error) == 1) {
-          last = half;
-          for (std::int8_t d : half.drive) moved = moved || d != 0;
-        }
+        if (decode_command_frame(f->message, addresses, half, &error) != 1) continue;
+        const std::lock_guard lock(mutex);
+        last = half;
+        bool drive = false;
+        for (std::int8_t d : half.drive) drive = drive || d != 0;
+        moving_cycles += drive ? 1 : 0;
+        stopped = stopped || (!drive && !half.enable && half.stop);
+        seen.notify_all();
       }
     }
   });
+  // Ends the listener however the test ends.
+  struct Joiner {
+    std::mutex& mutex;
+    bool& done;
+    std::thread& thread;
+    ~Joiner() {
+      {
+        const std::lock_guard lock(mutex);
+        done = true;
+      }
+      thread.join();
+    }
+  } joiner{mutex, done, listen};
   const std::string config = scenario(rig.dir, "hil", "unix:" + rig.bus, 1e4);
   const auto csv = rig.dir.path() / "hil.csv";
   const std::string log = (rig.dir.path() / "hil.log").string();
   Process hil({TELECOSIM_EXECUTABLE, "run", config}, log);
-  for (int i = 0;
-       i < 500 && (!std::filesystem::exists(csv) || std::filesystem::file_size(csv) < 50'000);
-       ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  {
+    // Killed while the machine moves: once 50 cycles with drive went by.
+    std::unique_lock lock(mutex);
+    ASSERT_TRUE(seen.wait_for(lock, std::chrono::minutes(2), [&] { return moving_cycles >= 50; }))
+        << "the run never drove the machine";
   }
   rig.ecu.signal(SIGKILL);
   EXPECT_EQ(hil.wait(), 1);  // the master stops with an error, cleanly
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // frames in flight
-  done.store(true);
-  listen.join();
+  {
+    // Its last frames may still be on their way through the bus.
+    std::unique_lock lock(mutex);
+    EXPECT_TRUE(seen.wait_for(lock, std::chrono::minutes(1), [&] { return stopped; }))
+        << "no neutral cycle with the stop bit reached the bus";
+  }
   std::stringstream output;
   output << std::ifstream(log).rdbuf();
   // Silence from every node; the first to miss two SYNCs in a row is named:
@@ -346,9 +375,9 @@ TEST(HardwareInTheLoop, AKilledEcuFaultsCommandsNeutralAndKeepsTheResults) {
   const master::CsvTable t = master::read_csv(csv);  // whole rows only
   EXPECT_GT(t.rows(), 50u);
 
-  // The machine was moving; the last command cycle on the bus is neutral and
-  // disabled, with the stop bit of a latched fault.
-  EXPECT_TRUE(moved);
+  // The last command cycle on the bus is neutral and disabled, with the stop
+  // bit of a latched fault.
+  const std::lock_guard lock(mutex);
   ASSERT_TRUE(last.has_value());
   for (std::int8_t d : last->drive) EXPECT_EQ(d, 0);
   EXPECT_FALSE(last->enable);

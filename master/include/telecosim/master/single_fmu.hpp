@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "telecosim/fmu_import/fmu.hpp"
+#include "telecosim/master/csv_table.hpp"
 #include "telecosim/master/sim_time.hpp"
 
 namespace telecosim::master {
@@ -27,6 +28,11 @@ struct SingleFmuRun {
   fmu_import::Isolation isolation = fmu_import::Isolation::kInProcess;
   double call_timeout_s = 60;
 };
+
+/// An inputs table simulate_single can use: read_csv's, with a `time`
+/// column, at least one row, finite values and strictly increasing times.
+/// @throws std::exception naming the file, line and column.
+[[nodiscard]] CsvTable read_inputs_csv(const std::filesystem::path& file);
 
 /// @return the number of steps run. @throws std::exception with the reason.
 std::int64_t simulate_single(const SingleFmuRun& run);
