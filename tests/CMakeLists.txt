@@ -107,7 +107,7 @@ target_compile_definitions(twin_fmu_test PRIVATE
 
 telecosim_add_test(experiments_test
   SOURCES experiments/experiments_test.cpp
-  LINK_LIBRARIES telecosim::master
+  LINK_LIBRARIES telecosim::master yaml-cpp
   FMUS telehandler_twin joint_controller reference)
 target_compile_definitions(experiments_test PRIVATE TELECOSIM_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
   TELECOSIM_TELEHANDLER_PARAMETERS="${PROJECT_SOURCE_DIR}/plant/resources/telehandler.yaml")

@@ -9,6 +9,8 @@
 #include <fstream>
 #include <map>
 
+#include <yaml-cpp/yaml.h>
+
 #include "../text_file_util.hpp"
 #include "telecosim/master/csv_table.hpp"
 #include "telecosim/master/execution.hpp"
@@ -57,20 +59,65 @@ double worst_error(const CsvTable& t, const std::string& axis, double from, doub
 
 class Experiments : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(Experiments, StepResponsesAreStableAndSettleNearTheSetPoint) {
-  // Steps at 1 s: slew 0.2 rad, luff 0.1 rad, extension 1 m, fork 0.1 rad.
-  const double stop = short_tests() ? 20.0 : 40.0;
-  const CsvTable t = run_example("step_response.yaml", GetParam(), stop);
-  for (const auto& [axis, step] : std::vector<std::pair<std::string, double>>{
-           {"slew", 0.2}, {"luff", 0.1}, {"extension", 1.0}, {"fork", 0.1}}) {
-    // Bounded: never more than twice the step away (no divergence).
-    EXPECT_LT(worst_error(t, axis, 0, stop), 2 * step) << axis;
-    if (!short_tests()) {
-      // In the last 5 s within 30 % of the step: a limit cycle (backlash)
-      // or a slow integral tail is allowed, divergence is not.
-      EXPECT_LT(worst_error(t, axis, stop - 5, stop), 0.3 * step) << axis;
+/// A gains file with kp = 30, ki = 60 on every axis for both laws: a sustained
+/// limit cycle on the twin (backlash and friction), the mutant each property
+/// test must reject.
+fs::path mutant_gains() {
+  const fs::path path =
+      fs::temp_directory_path() / ("telecosim-mutant-" + std::to_string(::getpid()) + ".yaml");
+  std::ofstream(path)
+      << "pid:\n  default: {kp: 30, ki: 60, kd: 0.0737}\n"
+         "fopid_p:\n  default: {kp: 30, ki: 60, kd: 0.088, lambda: 1.03, mu: 1.47}\n";
+  return path;
+}
+
+/// What the step responses of step_response.yaml break, as readable lines.
+/// Steps at 1 s: slew +0.2 rad, luff +0.1 rad, extension +1 m, fork -0.1 rad.
+std::vector<std::string> step_violations(const CsvTable& t, const std::string& algorithm,
+                                         double stop) {
+  std::vector<std::string> out;
+  for (const auto& [axis, signed_step] : std::vector<std::pair<std::string, double>>{
+           {"slew", 0.2}, {"luff", 0.1}, {"extension", 1.0}, {"fork", -0.1}}) {
+    const double step = std::abs(signed_step);
+    // Overshoot below 100 %: the response of a stable, damped loop (zeta > 0)
+    // never swings to the mirror of its start; a limit cycle or divergence can.
+    const auto& time = t.column("time");
+    const auto& r = t.column("ref.ref." + axis);
+    const auto& q = t.column("plant.q." + axis);
+    double overshoot = 0;
+    for (std::size_t k = 0; k < time.size(); ++k) {
+      if (time[k] > 1.0) overshoot = std::max(overshoot, (q[k] - r[k]) * signed_step / step);
+    }
+    if (overshoot >= step)
+      out.push_back(axis + ": overshoot " + std::to_string(100 * overshoot / step) + " %");
+    const double late = worst_error(t, axis, stop - 5, stop) / step;
+    if (algorithm == "fopid_p") {
+      // Settled: inside the 2 % band (the metrics' settling band) at the end.
+      if (late > 0.02) out.push_back(axis + ": " + std::to_string(100 * late) + " % at the end");
+    } else {
+      // The Table 1 PID is lightly damped on the twin (docs/experiments.md):
+      // its ringing must die out, halving at least every 20 s (a time
+      // constant of 29 s at most); a sustained limit cycle does not.
+      const double earlier = worst_error(t, axis, stop - 25, stop - 20) / step;
+      if (late > 0.5 * earlier + 0.02)
+        out.push_back(axis + ": " + std::to_string(100 * late) + " % at the end after " +
+                      std::to_string(100 * earlier) + " % 20 s earlier");
     }
   }
+  return out;
+}
+
+TEST_P(Experiments, StepResponsesAreStableAndSettleNearTheSetPoint) {
+  const double stop = short_tests() ? 30.0 : 40.0;
+  const auto broken =
+      step_violations(run_example("step_response.yaml", GetParam(), stop), GetParam(), stop);
+  EXPECT_TRUE(broken.empty()) << ::testing::PrintToString(broken);
+  // The mutant gains break it.
+  const fs::path mutant = mutant_gains();
+  const CsvTable m =
+      run_example("step_response.yaml", GetParam(), stop, {"ctrl.gains_file=" + mutant.string()});
+  fs::remove(mutant);
+  EXPECT_FALSE(step_violations(m, GetParam(), stop).empty());
 }
 
 TEST_P(Experiments, TheDisturbanceIsRejected) {
@@ -87,33 +134,64 @@ TEST_P(Experiments, TheDisturbanceIsRejected) {
   EXPECT_LT(worst_error(t, "luff", 25.0, 30.0), worst_error(t, "luff", 8.0, 12.0));
 }
 
-TEST_P(Experiments, PickAndPlaceReachesEveryWaypoint) {
-  // The waypoints of trajectories/pick_and_place.yaml that end a hold: at
-  // each, every axis is close to the point during the hold that follows.
-  struct Hold {
-    double from, to;
-  };
-  std::vector<Hold> holds{{40, 90}, {200, 290}, {370, 430}, {500, 530}, {580, 600}};
-  const double stop = short_tests() ? 300.0 : 600.0;
-  const CsvTable t = run_example("pick_and_place.yaml", GetParam(), stop);
-  const std::vector<std::pair<std::string, double>> axes{{"slew", 0.05},     {"luff", 0.05},
-                                                         {"extension", 0.1}, {"fork", 0.05},
-                                                         {"basket", 0.05},   {"winch", 0.1}};
-  for (const Hold& h : holds) {
-    if (h.to > stop) continue;
-    for (const auto& [axis, tolerance] : axes) {
-      // Within the tolerance somewhere in the hold window (the trajectory's
-      // segment ends at h.from; the axis has until h.to to get there).
-      const auto& time = t.column("time");
-      const auto& r = t.column("ref.ref." + axis);
-      const auto& q = t.column("plant.q." + axis);
-      double best = 1e9;
-      for (std::size_t k = 0; k < time.size(); ++k) {
-        if (time[k] >= h.from && time[k] <= h.to) best = std::min(best, std::abs(r[k] - q[k]));
+/// Where each axis of trajectories/pick_and_place.yaml holds still: from one
+/// waypoint to the next with the same position, merged, per axis.
+std::map<std::string, std::vector<std::pair<double, double>>> pick_and_place_holds() {
+  const YAML::Node traj =
+      YAML::LoadFile(std::string(TELECOSIM_EXAMPLES_DIR) + "/trajectories/pick_and_place.yaml");
+  std::map<std::string, std::vector<std::pair<double, double>>> holds;
+  const YAML::Node axes = traj["axes"];
+  const YAML::Node points = traj["points"];
+  for (std::size_t i = 0; i < axes.size(); ++i) {
+    auto& h = holds[axes[i].as<std::string>()];
+    for (std::size_t k = 0; k + 1 < points.size(); ++k) {
+      const double t0 = points[k]["time_from_start_s"].as<double>();
+      const double t1 = points[k + 1]["time_from_start_s"].as<double>();
+      if (points[k]["positions"][i].as<double>() != points[k + 1]["positions"][i].as<double>())
+        continue;
+      if (!h.empty() && h.back().second == t0) {
+        h.back().second = t1;
+      } else {
+        h.emplace_back(t0, t1);
       }
-      EXPECT_LT(best, tolerance) << axis << " in [" << h.from << ", " << h.to << "]";
     }
   }
+  return holds;
+}
+
+/// The holds of the pick-and-place where an axis strays past the budget.
+std::vector<std::string> pick_and_place_violations(const CsvTable& t, double stop) {
+  // Budget: 0.05 rad on the rotations (5 cm at a metre: a panel's placement
+  // tolerance on the facade), 0.05 m on extension and winch, over the whole
+  // hold after 10 s to arrive (the cubic segments end at rest; the slowest
+  // loop, the luff's, settles in 5 of its 2 s time constants).
+  constexpr double kBudget = 0.05, kArrival = 10.0;
+  std::vector<std::string> out;
+  for (const auto& [axis, holds] : pick_and_place_holds()) {
+    for (const auto& [from, to] : holds) {
+      if (to - from <= kArrival || from + kArrival >= stop) continue;
+      const double worst = worst_error(t, axis, from + kArrival, std::min(to, stop));
+      if (worst > kBudget) {
+        out.push_back(axis + " strays " + std::to_string(worst) + " in the hold [" +
+                      std::to_string(from) + ", " + std::to_string(to) + "] s");
+      }
+    }
+  }
+  return out;
+}
+
+TEST_P(Experiments, PickAndPlaceHoldsEveryWaypoint) {
+  const double stop = short_tests() ? 300.0 : 600.0;
+  const auto holds = pick_and_place_holds();
+  ASSERT_EQ(holds.at("slew").size(), 3u);  // [0, 20], [90, 340], [430, 530] s
+  const auto broken =
+      pick_and_place_violations(run_example("pick_and_place.yaml", GetParam(), stop), stop);
+  EXPECT_TRUE(broken.empty()) << ::testing::PrintToString(broken);
+  const fs::path mutant = mutant_gains();
+  const CsvTable m =
+      run_example("pick_and_place.yaml", GetParam(), stop, {"ctrl.gains_file=" + mutant.string()});
+  fs::remove(mutant);
+  EXPECT_FALSE(pick_and_place_violations(m, stop).empty());
 }
 
 /// The shipped twin parameters with `integration: reference` (Simbody's own
