@@ -145,6 +145,92 @@ TEST(MultibodyModel, HoldingEffortsAreMgrByHand) {
   }
 }
 
+// A hand-written URDF with rotated frames everywhere: a physical pendulum on
+// a joint whose origin is rolled and yawed (so that the rod hangs straight
+// down at q = 0 about a horizontal axis at 0.5 rad from x), and whose
+// inertial frame is rotated too. Every expectation is worked out by hand.
+constexpr double kPendulumMass = 2.5, kPendulumArm = 0.8, kYaw = 0.5;
+constexpr double kIxx = 0.02, kIyy = 0.05, kIzz = 0.03;  // about the centre of mass
+constexpr double kRoll = 0.3, kPitch = 0.2;              // of the inertial frame
+const std::string kPendulumUrdf = R"(<robot name="pendulum">
+  <link name="base"><inertial><mass value="10"/>
+    <inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+  <joint name="pivot" type="continuous">
+    <parent link="base"/><child link="rod"/>
+    <origin xyz="0.1 0.2 1.5" rpy="1.5707963267948966 0 0.5"/>
+    <axis xyz="0 0 1"/>
+  </joint>
+  <link name="rod"><inertial>
+    <origin xyz="0 -0.8 0" rpy="0.3 0.2 0.1"/><mass value="2.5"/>
+    <inertia ixx="0.02" ixy="0" ixz="0" iyy="0.05" iyz="0" izz="0.03"/></inertial></link>
+</robot>)";
+
+/// Centre of mass in the world at angle q: R_PJ = Rz(0.5) Rx(pi/2) takes the
+/// rod's (L sin q, -L cos q, 0) in J to (L sin q cos 0.5, L sin q sin 0.5,
+/// -L cos q) from the pivot.
+Eigen::Vector3d pendulum_com(double q) {
+  const double L = kPendulumArm;
+  return {0.1 + L * std::sin(q) * std::cos(kYaw), 0.2 + L * std::sin(q) * std::sin(kYaw),
+          1.5 - L * std::cos(q)};
+}
+
+/// Inertia about the joint axis (z of the rod's frame): m L^2 plus z^T R D R^T z,
+/// where the last row of R = Rz Ry Rx is (-sin p, cos p sin r, cos p cos r).
+double pendulum_axis_inertia() {
+  const double sp = std::sin(kPitch), cp = std::cos(kPitch);
+  const double sr = std::sin(kRoll), cr = std::cos(kRoll);
+  return kPendulumMass * kPendulumArm * kPendulumArm + kIxx * sp * sp + kIyy * cp * cp * sr * sr +
+         kIzz * cp * cp * cr * cr;
+}
+
+TEST(MultibodyModel, AHandWrittenPendulumWithRotatedFramesMatchesItsClosedForm) {
+  MultibodyModel model(parse_urdf(kPendulumUrdf, "pendulum.urdf"));
+  ASSERT_EQ(model.robot().joints.size(), 1u);
+  SimTK::State s = model.make_state();
+  const double g = 9.80665;
+  const SimTK::MobilizedBody& rod = model.joint_body(0);
+  for (double q : {0.0, 0.4, -1.1, 2.5}) {
+    model.set_joint_position(s, 0, q);
+    model.set_joint_velocity(s, 0, 1.7);
+    model.system().realize(s, SimTK::Stage::Velocity);
+    // Kinematics: the centre of mass where the rotated frames put it.
+    const SimTK::Vec3 com = rod.findMassCenterLocationInGround(s);
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(com[i], pendulum_com(q)[i], 1e-12) << q;
+    // Inertia: the kinetic energy of a rotation about the axis.
+    EXPECT_NEAR(model.system().calcKineticEnergy(s), 0.5 * pendulum_axis_inertia() * 1.7 * 1.7,
+                1e-12);
+    // Statics: holding it takes m g L sin q.
+    EXPECT_NEAR(model.holding_forces(s, {})[0], kPendulumMass * g * kPendulumArm * std::sin(q),
+                1e-10);
+  }
+
+  // Dynamics: released from 0.02 rad it swings with the physical pendulum's
+  // period 2 pi sqrt(I / (m g L)) (1 + theta0^2 / 16), the amplitude term
+  // 2.5e-5 of it; the integrator's accuracy and the interpolated crossings
+  // are good to 1e-8 of a period.
+  model.set_joint_position(s, 0, 0.02);
+  model.set_joint_velocity(s, 0, 0.0);
+  SimTK::RungeKuttaMersonIntegrator integrator(model.system());
+  integrator.setAccuracy(1e-12);
+  SimTK::TimeStepper stepper(model.system(), integrator);
+  stepper.initialize(s);
+  const double period = 2 * SimTK::Pi *
+                        std::sqrt(pendulum_axis_inertia() / (kPendulumMass * g * kPendulumArm)) *
+                        (1 + 0.02 * 0.02 / 16);
+  std::vector<double> crossings;  // downward zero crossings of q
+  double t_prev = 0, q_prev = 0.02;
+  const double dt = 1e-3;
+  for (int k = 1; k <= static_cast<int>(5.2 * period / dt); ++k) {
+    stepper.stepTo(k * dt);
+    const double q = model.joint_position(integrator.getState(), 0);
+    if (q_prev > 0 && q <= 0) crossings.push_back(t_prev + dt * q_prev / (q_prev - q));
+    t_prev = k * dt;
+    q_prev = q;
+  }
+  ASSERT_EQ(crossings.size(), 5u);
+  EXPECT_NEAR((crossings.back() - crossings.front()) / 4, period, 1e-8 * period);
+}
+
 TEST(RobotDescription, BadUrdfsGiveNamedErrors) {
   EXPECT_THROW((void)parse_urdf("<robot name='x'><link name='a'/>", "broken.urdf"),
                std::runtime_error);
