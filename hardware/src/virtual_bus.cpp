@@ -97,11 +97,12 @@ void VirtualBus::serve_socketcand(std::uint16_t port) {
 
 void VirtualBus::relay(CanMessage m, int from_fd) {
   std::uniform_real_distribution<double> chance(0.0, 1.0);
-  if (chance(rng_) < faults_.drop_probability) {
+  const bool faulty = relayed_ + dropped_ >= faults_.faults_after_frames;
+  if (faulty && chance(rng_) < faults_.drop_probability) {
     ++dropped_;
     return;
   }
-  if (chance(rng_) < faults_.corrupt_probability) {
+  if (faulty && chance(rng_) < faults_.corrupt_probability) {
     m.data[rng_() % 8] ^= static_cast<std::uint8_t>(1u << (rng_() % 8));
     ++corrupted_;
   }

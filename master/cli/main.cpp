@@ -448,6 +448,10 @@ int main(int argc, char** argv) {
   vbus_cmd->add_option("--corrupt", vbus_faults.corrupt_probability,
                        "probability one bit of a frame is flipped");
   vbus_cmd->add_option("--seed", vbus_faults.seed, "seed of the fault injection");
+  vbus_cmd
+      ->add_option("--faults-after", vbus_faults.faults_after_frames,
+                   "relay this many frames intact first (faults after bring-up)")
+      ->check(CLI::NonNegativeNumber);
   int vbus_socketcand_port = -1;
   vbus_cmd->add_option("--socketcand", vbus_socketcand_port,
                        "also serve socketcand raw mode on 127.0.0.1:PORT (0 = any free port)");

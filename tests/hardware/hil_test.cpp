@@ -10,6 +10,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -384,26 +385,44 @@ TEST(HardwareInTheLoop, AKilledEcuFaultsCommandsNeutralAndKeepsTheResults) {
   EXPECT_TRUE(last->stop);
 }
 
-/// A run on a bus that loses or damages frames stops with the fault named,
-/// its results kept: during bring-up or later, depending on which frames the
-/// bus hits (the wall-clock timeouts make it vary).
-void expect_fault_stop(const std::vector<std::string>& faults) {
-  Rig rig(faults);
+/// A run on a bus that starts losing or damaging frames once the machine is
+/// up (200 frames: bring-up takes about 50) stops with `fault` named, after
+/// stepping, its results kept up to the fault. The same rig without faults
+/// runs through: the fault is the bus's doing.
+void expect_fault_stop(const std::vector<std::string>& faults, const std::string& fault) {
+  std::vector<std::string> options = faults;
+  options.insert(options.end(), {"--faults-after", "200", "--seed", "3"});
+  Rig rig(options);
   const std::string log = (rig.dir.path() / "hil.log").string();
   Process hil({TELECOSIM_EXECUTABLE, "run", scenario(rig.dir, "hil", "unix:" + rig.bus, 30)}, log);
   EXPECT_EQ(hil.wait(), 1);
   std::stringstream output;
   output << std::ifstream(log).rdbuf();
-  EXPECT_NE(output.str().find("fault_code"), std::string::npos) << output.str();
-  (void)master::read_csv(rig.dir.path() / "hil.csv");  // whole rows (or none), no torn line
+  EXPECT_THAT(output.str(), ::testing::HasSubstr("initialised: stepping"));
+  EXPECT_TRUE(std::regex_search(output.str(), std::regex("machine fault, neutral sent: " + fault)))
+      << output.str();
+  const master::CsvTable t = master::read_csv(rig.dir.path() / "hil.csv");
+  EXPECT_GT(t.rows(), 10u);  // 200 frames are 16 or more cycles of 10 ms
+
+  Rig clean;
+  Process ok({TELECOSIM_EXECUTABLE, "run", scenario(clean.dir, "hil", "unix:" + clean.bus, 1)});
+  EXPECT_EQ(ok.wait(), 0);
 }
 
 TEST(HardwareInTheLoop, CorruptedFramesLatchAFault) {
-  expect_fault_stop({"--corrupt", "0.3", "--seed", "3"});
+  // A flipped bit never passes the CRC: five of one message in a row latch.
+  expect_fault_stop({"--corrupt", "0.3"},
+                    "repeated bad frames \\((status|positions? [a-z/]+|the command echo) rejected "
+                    "5 times in a row, last: bad CRC\\) \\[fault_code 2\\]|"
+                    "(basket|winch) encoder .*\\[fault_code [45]\\]");
 }
 
 TEST(HardwareInTheLoop, DroppedFramesLatchAFault) {
-  expect_fault_stop({"--drop", "0.5", "--seed", "3"});
+  // Lost answers: a node that misses two SYNCs in a row, or a message that
+  // goes stale.
+  expect_fault_stop(
+      {"--drop", "0.5"},
+      "(stale feedback|basket encoder|winch encoder) \\(.*\\) \\[fault_code [145]\\]");
 }
 
 TEST(HardwareInTheLoop, ThroughSocketcandTheRunIsTheSameAsThroughTheUnixBus) {

@@ -61,6 +61,24 @@ TEST(VirtualBus, InjectsDropsAndCorruptionThatReceiversDetect) {
   EXPECT_EQ(bus.corrupted(), 1);
 }
 
+TEST(VirtualBus, FaultsBeginAfterTheFramesAskedFor) {
+  FaultInjection faults;
+  faults.drop_probability = 1.0;
+  faults.faults_after_frames = 3;
+  VirtualBus bus(socket_path("later"), faults);
+  CanChannel a = CanChannel::connect_unix(socket_path("later"));
+  CanChannel b = CanChannel::connect_unix(socket_path("later"));
+  for (int i = 0; i < 10 && bus.clients() < 2; ++i) bus.serve_once(10);
+  for (int k = 0; k < 3; ++k) {
+    ASSERT_TRUE(a.write(encode_status(Status{}, {})));
+    EXPECT_TRUE(relay_to(bus, b).has_value()) << k;
+  }
+  ASSERT_TRUE(a.write(encode_status(Status{}, {})));
+  for (int i = 0; i < 100 && bus.dropped() == 0; ++i) bus.serve_once(10);
+  EXPECT_EQ(bus.dropped(), 1);  // the fourth is lost
+  EXPECT_EQ(bus.relayed(), 3);
+}
+
 TEST(VirtualBus, AMissingBusIsAClearError) {
   try {
     (void)CanChannel::connect_unix(socket_path("nobody"));

@@ -21,6 +21,9 @@ namespace telecosim::hardware {
 struct FaultInjection {
   double drop_probability = 0;     ///< a relayed frame is lost
   double corrupt_probability = 0;  ///< one data byte of a relayed frame is flipped
+  /// Frames relayed intact before the faults begin: a bus that degrades once
+  /// the machine is up, rather than during its bring-up.
+  long faults_after_frames = 0;
   std::uint32_t seed = 1;
 };
 
