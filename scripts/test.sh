@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs every dependency, builds, and runs every test: first the default
-# optimised preset, then the AddressSanitizer + UndefinedBehaviorSanitizer one.
+# optimised preset, then the AddressSanitizer + UndefinedBehaviorSanitizer one,
+# then every libFuzzer target for 30 s (scripts/fuzz.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -11,3 +12,5 @@ for preset in default asan; do
   cmake --build --preset "${preset}" -j "$(nproc)"
   ctest --preset "${preset}"
 done
+echo "== fuzzing"
+scripts/fuzz.sh 30
