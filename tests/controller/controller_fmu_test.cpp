@@ -155,24 +155,39 @@ TEST(JointControllerFmu, EstopLatchesZeroCommand) {
 }
 
 TEST(JointControllerFmu, StateRoundTripReplaysBitIdentically) {
-  Instance c(controller_fmu(), "c");
-  initialise(c);
-  auto run = [&](double t0, int steps) {
+  // The reference stays within a few hundredths of q, so that the command
+  // never saturates and carries the integral and fractional memory.
+  auto run = [](Instance& c, double t0, int steps, double lead) {
     std::vector<double> out;
     for (int n = 0; n < steps; ++n) {
       const double t = t0 + n * 0.01;
-      c.set_real("ref.luff", 0.4);
+      c.set_real("ref.luff", 0.1 * std::sin(t) + lead);
       c.set_real("q.luff", 0.1 * std::sin(t));
       EXPECT_EQ(c.do_step(t, 0.01), fmi2OK);
       out.push_back(c.get_real("cmd.luff"));
     }
     return out;
   };
-  (void)run(0.0, 30);
-  const auto bytes = c.serialize(c.get_state());
-  const auto first = run(0.3, 40);
-  c.set_state(c.deserialize(bytes));
-  EXPECT_EQ(run(0.3, 40), first);
+  Instance a(controller_fmu(), "a");
+  initialise(a);
+  (void)run(a, 0.0, 30, 0.03);
+  const auto bytes = a.serialize(a.get_state());
+  const auto first = run(a, 0.3, 40, 0.02);
+  for (double u : first) ASSERT_LT(std::abs(u), 0.9);  // unsaturated
+  a.set_state(a.deserialize(bytes));
+  EXPECT_EQ(run(a, 0.3, 40, 0.02), first);
+  // Another instance with another history: restored, it replays the same;
+  // not restored, it does not.
+  Instance b(controller_fmu(), "b");
+  Instance fresh(controller_fmu(), "fresh");
+  for (Instance* i : {&b, &fresh}) {
+    initialise(*i);
+    (void)run(*i, 0.0, 30, -0.01);
+  }
+  b.set_state(b.deserialize(bytes));
+  EXPECT_EQ(run(b, 0.3, 40, 0.02), first);
+  const auto unrestored = run(fresh, 0.3, 40, 0.02);
+  EXPECT_GT(std::abs(unrestored.front() - first.front()), 1e-3);
 }
 
 TEST(ReferenceFmu, SignalsAndTrajectoryFile) {

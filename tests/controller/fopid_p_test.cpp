@@ -63,11 +63,18 @@ TEST(FopidP, FirstSampleDoesNotKick) {
 TEST(FopidP, OutputStaysWithinLimitsAndBackCalculationSettles) {
   LoopSettings s;
   FopidP c(FopidGains{}, s);
+  // Errors of both signs, inside and far outside what saturates the output.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> e(-2, 2);
+  int inside = 0;
   for (int n = 0; n < 20000; ++n) {
-    const double u = c.update(1.0);
+    const double u = c.update(e(rng) * (n % 1000 < 500 ? 1.0 : 0.01));
     ASSERT_LE(u, 1.0);
     ASSERT_GE(u, -1.0);
+    ASSERT_EQ(c.terms().saturated, std::abs(c.terms().unsaturated) > 1.0);
+    inside += std::abs(u) < 1.0 ? 1 : 0;
   }
+  EXPECT_GT(inside, 1000);  // the limits were not the only values seen
   // With lambda = 1 the fixed point of eq. 10 holds: u = u_max + K_i e / K_aw.
   FopidP integer({.kp = 5.98, .ki = 4.38, .kd = 0.088, .lambda = 1, .mu = 1.47, .kpred = 0.5}, s);
   for (int n = 0; n < 20000; ++n) (void)integer.update(1.0);

@@ -155,21 +155,36 @@ TEST(JointFollower, CancelDropsTheTrajectory) {
 }
 
 TEST(JointFollower, StateRoundTripReplays) {
-  auto a = make({{}, {}});
-  auto b = make({{}, {}});
+  // Laws with integral action, so that the state carries the history.
+  auto integrating = [] {
+    std::vector<AxisLaw> laws;
+    LoopSettings s;
+    s.output_min = -10;
+    s.output_max = 10;
+    for (int i = 0; i < 2; ++i) laws.emplace_back(Pid({.kp = 1, .ki = 2, .kd = 0}, s));
+    return JointFollower({{}, {}}, std::move(laws), 0.01, 1.0);
+  };
+  auto a = integrating();
+  auto restored = integrating();
+  auto fresh = integrating();
   Io io;
   io.ref = {0.3, -0.2};
   for (int n = 0; n < 10; ++n) a.update(io.input(), io.out);
   std::vector<double> state;
   a.save_state(state);
-  EXPECT_EQ(b.load_state(state), state.size());
-  Io other;
-  other.ref = io.ref;
+  EXPECT_EQ(restored.load_state(state), state.size());
+  Io other, unrestored;
+  other.ref = unrestored.ref = io.ref;
   for (int n = 0; n < 10; ++n) {
-    io.q = other.q = {0.01 * n, 0.02 * n};
+    io.q = other.q = unrestored.q = {0.01 * n, 0.02 * n};
     a.update(io.input(), io.out);
-    b.update(other.input(), other.out);
-    EXPECT_EQ(io.out[0].command, other.out[0].command);
+    restored.update(other.input(), other.out);
+    fresh.update(unrestored.input(), unrestored.out);
+    for (std::size_t k = 0; k < 2; ++k) {
+      EXPECT_EQ(io.out[k].command, other.out[k].command);
+      // 10 samples of integral, 2 x 0.3 x 0.1 s = 0.06 on axis 0: not restored, it is missing.
+      EXPECT_GT(std::abs(io.out[k].command - unrestored.out[k].command), 0.03) << n;
+    }
   }
 }
 

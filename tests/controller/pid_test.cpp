@@ -5,6 +5,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <random>
 
@@ -49,7 +51,11 @@ TEST(Pid, OutputNeverLeavesItsLimits) {
     const double u = pid.update(e(rng));
     ASSERT_GE(u, -0.4);
     ASSERT_LE(u, 0.9);
-    ASSERT_EQ(pid.terms().saturated, pid.terms().unsaturated != u);
+    // The output is eq. 8's sum clamped (eq. 9), saturated exactly when the
+    // sum lies outside the limits.
+    const ControllerTerms& t = pid.terms();
+    ASSERT_EQ(u, std::clamp(t.unsaturated, -0.4, 0.9));
+    ASSERT_EQ(t.saturated, t.unsaturated < -0.4 || t.unsaturated > 0.9);
   }
 }
 

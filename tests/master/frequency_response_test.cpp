@@ -11,7 +11,11 @@ namespace {
 
 TEST(FrequencyResponse, RecoversAFirstOrderSystem) {
   // y' = (u - y) / tau driven by u = offset + sin(2 pi f t), simulated with the
-  // exact zero-order-hold step at h = 1 ms; compared with 1 / (1 + j w tau).
+  // exact zero-order-hold step at h = 1 ms: y[k+1] = a y[k] + (1 - a) u[k],
+  // a = exp(-h / tau), y recorded before each step. Its exact response is
+  // H(z) = (1 - a) z^-1 / (1 - a z^-1) at z = exp(j w h); over whole periods
+  // of a sampled sine the estimate has only rounding error and a start
+  // transient below a^10000 = 3e-15 (the analysis starts at 10 s).
   const double tau = 0.3;
   const double h = 1e-3;
   for (double f : {0.1, 0.5, 2.0}) {
@@ -26,9 +30,16 @@ TEST(FrequencyResponse, RecoversAFirstOrderSystem) {
       state = input + (state - input) * std::exp(-h / tau);
     }
     const FrequencyPoint p = estimate_frequency_response(t, u, y, f, 10.0);
-    const std::complex<double> H = 1.0 / std::complex<double>(1, 2 * M_PI * f * tau);
-    EXPECT_NEAR(p.gain_db, 20 * std::log10(std::abs(H)), 0.5) << f;
-    EXPECT_NEAR(p.phase_deg, std::arg(H) * 180 / M_PI, 3.0) << f;
+    const double a = std::exp(-h / tau);
+    const std::complex<double> z_inv = std::polar(1.0, -2 * M_PI * f * h);
+    const std::complex<double> H = (1 - a) * z_inv / (1.0 - a * z_inv);
+    EXPECT_NEAR(p.gain_db, 20 * std::log10(std::abs(H)), 1e-9) << f;
+    EXPECT_NEAR(p.phase_deg, std::arg(H) * 180 / M_PI, 1e-9) << f;
+    // The continuous 1 / (1 + j w tau) differs by the hold's half-sample lag,
+    // w h / 2 (0.36 degrees at 2 Hz): the estimator resolves it.
+    const std::complex<double> continuous = 1.0 / std::complex<double>(1, 2 * M_PI * f * tau);
+    EXPECT_NEAR(p.phase_deg - std::arg(continuous) * 180 / M_PI, -180 * f * h, 0.01 * 180 * f * h)
+        << f;
   }
 }
 

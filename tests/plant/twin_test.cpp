@@ -4,6 +4,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <array>
+
 #include <cmath>
 
 #include "twin_test_util.hpp"
@@ -51,10 +53,11 @@ TEST(Twin, StandsStillInStaticEquilibrium) {
   Twin twin(urdf(), parameters());
   twin.set_configuration({0.3, 0.6, 6.0, -0.6, 0.2, 0.0, 3.0}, 300.0);
   const TwinState start = twin.state();
+  std::array<double, kTwinAxes> axes{};
+  for (std::size_t a = 0; a < kTwinAxes; ++a) axes[a] = twin.axis_position(a);
   twin.advance(2000);  // 2 s with every command at 0
-  for (std::size_t a = 0; a < kTwinAxes; ++a) {
-    EXPECT_NEAR(twin.axis_position(a), start.q.empty() ? 0 : twin.axis_position(a), 1e-12);
-  }
+  for (std::size_t a = 0; a < kTwinAxes; ++a)
+    EXPECT_NEAR(twin.axis_position(a), axes[a], 1e-6) << a;
   for (std::size_t j = 0; j < start.q.size(); ++j)
     EXPECT_NEAR(twin.state().q[j], start.q[j], 1e-6) << j;
   EXPECT_FALSE(twin.fault());
