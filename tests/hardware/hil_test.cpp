@@ -298,6 +298,42 @@ TEST(HardwareInTheLoop, StepScenarioMatchesTheTwinWithinTheProtocolResolution) {
   EXPECT_GT(h.column("plant.q.slew").back(), 0.15);
 }
 
+TEST(HardwareInTheLoop, APausedEcuStallsTheLockstepRunWithoutChangingIt) {
+  // The lockstep host waits for each answer, up to response_timeout_s: an ECU
+  // stopped for a second as soon as the run steps (as a loaded machine or a
+  // debugger would stop it) delays the run and changes none of its results.
+  // Here the timeout is 5 s; with the default 0.5 s, two answers in a row that
+  // late are a fault by design (a machine silent for a second is one).
+  auto config = [](const Rig& rig) {
+    const std::string file = scenario(rig.dir, "hil", "unix:" + rig.bus, 12);
+    std::stringstream text;
+    text << std::ifstream(file).rdbuf();
+    std::string s = text.str();
+    const std::size_t at = s.find("response_timeout_s: 0.5");
+    EXPECT_NE(at, std::string::npos);
+    s.replace(at, 23, "response_timeout_s: 5");
+    std::ofstream(file) << s;
+    return file;
+  };
+  Rig steady, paused;
+  Process a({TELECOSIM_EXECUTABLE, "run", config(steady)});
+  ASSERT_EQ(a.wait(), 0);
+  const std::string log = (paused.dir.path() / "hil.log").string();
+  Process b({TELECOSIM_EXECUTABLE, "run", config(paused)}, log, "initialised: stepping");
+  paused.ecu.signal(SIGSTOP);
+  std::this_thread::sleep_for(std::chrono::seconds(1));  // the pause itself
+  paused.ecu.signal(SIGCONT);
+  ASSERT_EQ(b.wait(), 0) << b.said();
+  const master::CsvTable x = master::read_csv(steady.dir.path() / "hil.csv");
+  const master::CsvTable y = master::read_csv(paused.dir.path() / "hil.csv");
+  ASSERT_EQ(x.rows(), 1201u);
+  ASSERT_EQ(x.names, y.names);
+  ASSERT_EQ(x.rows(), y.rows());
+  for (std::size_t c = 0; c < x.columns.size(); ++c)
+    for (std::size_t r = 0; r < x.rows(); ++r)
+      ASSERT_EQ(x.columns[c][r], y.columns[c][r]) << x.names[c] << " row " << r;
+}
+
 TEST(HardwareInTheLoop, AKilledEcuFaultsCommandsNeutralAndKeepsTheResults) {
   Rig rig;
   // A listener on the bus, as a CAN tool would be, reading all along (a
