@@ -85,10 +85,16 @@ TEST(Payload, SmallSwingPeriodIsThatOfTheCompoundPendulum) {
       twin.set_state(s);
       const Pendulum d = pendulum_by_hand(p, cable, panel);
       const double I = k == 0 ? d.I_x : d.I_y;
-      const double expected = 2 * kPi * std::sqrt(I / (d.m * kG * d.l));
+      // The compound pendulum's period with the amplitude term of 0.01 rad
+      // (theta0^2 / 16 = 6.25e-6 of it).
+      const double expected = 2 * kPi * std::sqrt(I / (d.m * kG * d.l)) * (1 + 0.01 * 0.01 / 16);
       const double simple = 2 * kPi * std::sqrt(cable / kG);  // no inertia: far off
       EXPECT_GT(std::abs(expected - simple), 0.05 * simple);
-      EXPECT_NEAR(measured_period(twin, k, hanging, 4 * expected), expected, 0.01 * expected)
+      // Semi-implicit Euler stretches the period by (w h)^2 / 24, below 1e-6
+      // here (w h < 0.005); the interpolated crossings are finer still.
+      const double wh = 2 * kPi / expected * p.physics_step_s;
+      EXPECT_NEAR(measured_period(twin, k, hanging, 4 * expected), expected,
+                  (wh * wh / 24 + 1e-6) * expected)
           << "cable " << cable << " m, axis " << k;
     }
   }
