@@ -160,8 +160,12 @@ TEST(Payload, SlewingExcitesSwayThatDecaysWithTheStatedDamping) {
   EXPECT_GT(peaks[0], 0.01);
   EXPECT_LT(peaks[0], 0.1);
   // Half a period apart: amplitude ratio exp(-pi zeta / sqrt(1 - zeta^2)).
+  // The semi-implicit step decays by sqrt(1 - 2 zeta w h) instead of
+  // exp(-zeta w h): (zeta w h)^2 per step, 3e-5 over the pi / (w h) = 670
+  // steps of a half period (w h = 0.0047); the sampled peaks are low by at
+  // most (w h / 2)^2 / 2 = 3e-6. Bound: a few times their sum.
   const double ratio = std::pow(peaks[4] / peaks[0], 1.0 / 4.0);
-  EXPECT_NEAR(ratio, std::exp(-kPi * zeta / std::sqrt(1 - zeta * zeta)), 0.002);
+  EXPECT_NEAR(ratio, std::exp(-kPi * zeta / std::sqrt(1 - zeta * zeta)), 2e-4);
 }
 
 TEST(Payload, BothIntegrationsReportTheSameSwayAndPanelPosition) {
