@@ -17,7 +17,8 @@ namespace telecosim::fuzz {
 /// A private directory for this process, removed at exit.
 inline const std::filesystem::path& work_directory() {
   static const std::filesystem::path dir = [] {
-    std::string pattern = (std::filesystem::temp_directory_path() / "telecosim-fuzz-XXXXXX").string();
+    std::string pattern =
+        (std::filesystem::temp_directory_path() / "telecosim-fuzz-XXXXXX").string();
     if (::mkdtemp(pattern.data()) == nullptr) std::abort();
     static const std::string keep = pattern;
     std::atexit([] { std::filesystem::remove_all(keep); });

@@ -12,7 +12,8 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view xml(reinterpret_cast<const char*>(data), size);
   try {
-    const auto md = telecosim::fmu_import::parse_model_description(xml, "x.fmu/modelDescription.xml");
+    const auto md =
+        telecosim::fmu_import::parse_model_description(xml, "x.fmu/modelDescription.xml");
     (void)telecosim::fmu_import::check_model_description(md);
     for (const auto& v : md.variables) (void)md.find(v.name);
   } catch (const telecosim::fmu_import::FmuError& e) {
