@@ -223,6 +223,12 @@ double iae(const CsvTable& t) {
   return sum;
 }
 
+/// |IAE(PID) - IAE(FOPID-P)| of a scenario on the fast twin: the effect the
+/// paper's comparison measures.
+double law_difference(const std::string& file, double stop) {
+  return std::abs(iae(run_example(file, "pid", stop)) - iae(run_example(file, "fopid_p", stop)));
+}
+
 TEST_P(Experiments, TheFastTwinAgreesWithTheReferenceIntegration) {
   // Encoder counts of telehandler.yaml.
   const std::map<std::string, double> counts{
@@ -256,17 +262,20 @@ TEST_P(Experiments, TheFastTwinAgreesWithTheReferenceIntegration) {
       for (std::size_t k = 0; k < x.size(); ++k) worst = std::max(worst, std::abs(x[k] - y[k]));
       EXPECT_LE(worst, 12 * counts.at(axis)) << sc.file << " " << axis;
     }
-    EXPECT_NEAR(iae(fast), iae(ref), 0.01 * iae(ref)) << sc.file;
+    // What the experiment measures is the IAE of one law against the other
+    // (Table 2): the integration may move it by a tenth of that difference
+    // at most, so that no comparison of the paper changes.
+    EXPECT_NEAR(iae(fast), iae(ref), 0.1 * law_difference(sc.file, sc.stop)) << sc.file;
   }
   // The 600 s pick-and-place: a difference at the rounding level (the fast
   // path with a fresh mass matrix every step, whose equations are Simbody's
   // to 1e-10, diverges as much) grows through the int8 drive and stick-slip
   // into millimetres after a minute, so compare what the run is for: its
-  // IAE (measured within 2 %).
+  // IAE, within a tenth of the difference between the laws as above.
   if (!short_tests()) {
     const CsvTable fast = run_example("pick_and_place.yaml", GetParam(), 600.0);
     const CsvTable ref = run_example("pick_and_place.yaml", GetParam(), 600.0, {use_reference});
-    EXPECT_NEAR(iae(fast), iae(ref), 0.03 * iae(ref));
+    EXPECT_NEAR(iae(fast), iae(ref), 0.1 * law_difference("pick_and_place.yaml", 600.0));
   }
   fs::remove(reference);
 }
