@@ -35,7 +35,8 @@ Config read_config(const fs::path& file);
 
 Config load_config(const fs::path& path) {
   const fs::path file = fs::absolute(path).lexically_normal();
-  if (!fs::is_regular_file(file)) throw ConfigError({file, 0}, "no such config file");
+  std::error_code ec;  // a name too long for the file system is no such file either
+  if (!fs::is_regular_file(file, ec)) throw ConfigError({file, 0}, "no such config file");
   // yaml-cpp's own conversions (a key that is a list, a scalar read as a
   // map) carry a position, not a file: name both.
   try {
@@ -102,7 +103,7 @@ Config read_config(const fs::path& file) {
            {"fmu", "parameters", "isolation", "call_timeout_s"});
     if (!entry.second["fmu"]) r.fail(entry.second, "component '" + comp.name + "' has no 'fmu'");
     comp.fmu = r.path(entry.second["fmu"], "fmu");
-    if (!fs::exists(comp.fmu)) {
+    if (std::error_code ec; !fs::exists(comp.fmu, ec)) {
       r.fail(entry.second["fmu"], "FMU file " + comp.fmu.string() + " does not exist");
     }
     if (const YAML::Node iso = entry.second["isolation"]) {

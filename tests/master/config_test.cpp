@@ -177,6 +177,11 @@ TEST(Config, BadFilesNameTheLine) {
   EXPECT_THAT(error_of("simulation: {stop_time_s: 1, step_size_s: 0.1\n"), HasSubstr("c.yaml:"));
   EXPECT_THAT(error_of(header() + "components:\n  a: {fmu: /no/such.fmu}\n"),
               HasSubstr("c.yaml:3: FMU file /no/such.fmu does not exist"));
+  // Found by config_fuzz: a name longer than the file system allows threw
+  // std::filesystem_error out of the loader instead of a ConfigError.
+  const std::string long_name = "/tmp/" + std::string(300, 'x') + ".fmu";
+  EXPECT_THAT(error_of(header() + "components:\n  a: {fmu: " + long_name + "}\n"),
+              HasSubstr("c.yaml:3: FMU file " + long_name + " does not exist"));
   EXPECT_THAT(error_of(header(1.0, 0.0) + kOneLag), HasSubstr("c.yaml:1: step_size_s must be > 0"));
   EXPECT_THAT(
       error_of("simulation: {start_time_s: 2, stop_time_s: 1, step_size_s: 0.1}\n" + kOneLag),
