@@ -3,7 +3,8 @@
 # each for SECONDS (default 30) from its seed corpus in fuzz/corpus/<target>/.
 # Fails on the first crash, leak, hang (> 10 s per input) or broken invariant;
 # the input that caused it is left in build/fuzz/artifacts/. Prints, per
-# target, executions per second and the edges covered.
+# target, executions per second and the edges covered. Seeded: every run
+# tries the same inputs in the same order (a slower machine stops earlier).
 #   scripts/fuzz.sh [SECONDS] [TARGET...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -26,7 +27,7 @@ for t in "${targets[@]}"; do
   work=$(mktemp -d)
   log="build/fuzz/${t}.log"
   # New inputs go to the scratch corpus; the seeds in the repository stay as they are.
-  if ! "build/fuzz/fuzz/${t}" -max_total_time="${seconds}" -timeout=10 -rss_limit_mb=2048 \
+  if ! "build/fuzz/fuzz/${t}" -seed=1 -max_total_time="${seconds}" -timeout=10 -rss_limit_mb=2048 \
       -max_len=65536 -print_final_stats=1 -artifact_prefix="${artifacts}/${t}-" \
       "${work}" "fuzz/corpus/${t}" >"${log}" 2>&1; then
     tail -n 40 "${log}"
