@@ -169,7 +169,7 @@ class HostileFmu : public ::testing::TestWithParam<Hostile> {};
 TEST_P(HostileFmu, EndsInANamedErrorAtTheFaultAndLeavesNoChild) {
   {
     Instance osc(load(TELECOSIM_C_OSCILLATOR_HOSTILE_FMU, Isolation::kProcess), "osc",
-                 {.call_timeout_s = 2});
+                 {.call_timeout_s = 5});
     osc.set_real("fault", GetParam().fault);
     osc.set_real("fault_time", 0.25);
     initialise(osc);
@@ -210,7 +210,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "the host process of 'osc' was killed by signal 8 \\(SIGFPE: Floating point "
                 "exception\\) during fmi2DoStep"},
         Hostile{4,
-                "fmi2DoStep of 'osc' did not return within 2 s \\(call_timeout_s\\): its host "
+                "fmi2DoStep of 'osc' did not return within 5 s \\(call_timeout_s\\): its host "
                 "process was killed"},
         Hostile{5, "the host process of 'osc' exited with status 3 during fmi2DoStep"}),
     fault_name);

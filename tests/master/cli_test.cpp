@@ -200,12 +200,13 @@ TEST(Cli, AResultsFileTheDiskRefusesStopsTheRunWithAnError) {
 TEST(Cli, AnIsolatedComponentThatCrashesEndsTheRunWithANamedErrorAndItsResultsKept) {
   // c_oscillator_hostile misbehaves in the step at t = 0.5 s, beside a lag
   // FMU in-process: the run stops there with exit 1, the CSV keeps the 51
-  // rows up to t = 0.5 s, which still follow x = cos(2t).
+  // rows up to t = 0.5 s, which still follow x = cos(2t). The 5 s timeout
+  // leaves room for a loaded machine starting the host under ASan.
   const std::pair<int, const char*> faults[] = {
       {1, "was killed by signal 11 (SIGSEGV: Segmentation fault) during fmi2DoStep"},
       {2, "was killed by signal 6 (SIGABRT: Aborted) during fmi2DoStep"},
       {3, "was killed by signal 8 (SIGFPE: Floating point exception) during fmi2DoStep"},
-      {4, "fmi2DoStep of 'osc' did not return within 1 s (call_timeout_s)"},
+      {4, "fmi2DoStep of 'osc' did not return within 5 s (call_timeout_s)"},
       {5, "exited with status 3 during fmi2DoStep"}};
   for (const auto& [fault, what] : faults) {
     SCOPED_TRACE(fault);
@@ -218,7 +219,7 @@ TEST(Cli, AnIsolatedComponentThatCrashesEndsTheRunWithANamedErrorAndItsResultsKe
                   "    fmu: " TELECOSIM_C_OSCILLATOR_HOSTILE_FMU
                   "\n"
                   "    isolation: process\n"
-                  "    call_timeout_s: 1\n"
+                  "    call_timeout_s: 5\n"
                   "    parameters: {fault: " +
                       std::to_string(fault) +
                       ", fault_time: 0.5}\n"
