@@ -659,24 +659,35 @@ double Twin::link_inertia(std::size_t axis) const {
   return inertia;
 }
 
-double Twin::mechanical_energy() const {
+double Twin::kinetic_energy() const {
+  Impl& m = *impl_;
+  m.write(state_);
+  m.sync_simbody();
+  m.model_->system().realize(m.state_, SimTK::Stage::Velocity);
+  double e = m.model_->system().calcKineticEnergy(m.state_);
+  for (std::size_t a = 0; a < kTwinAxes; ++a) {
+    const AxisParameters& p = parameters_.axes[a];
+    if (p.compliance) {
+      e += 0.5 * p.motor_inertia * state_.motor_velocity[a] * state_.motor_velocity[a];
+    }
+  }
+  return e;
+}
+
+double Twin::potential_energy() const {
   Impl& m = *impl_;
   m.write(state_);
   m.sync_simbody();
   m.model_->system().realize(m.state_, SimTK::Stage::Dynamics);
-  double e = m.model_->system().calcKineticEnergy(m.state_) +
-             m.model_->system().calcPotentialEnergy(m.state_);
+  double e = m.model_->system().calcPotentialEnergy(m.state_);
   for (std::size_t a = 0; a < kTwinAxes; ++a) {
     const auto& joints = m.axis_joints_[a];
     for (std::size_t k = 1; k < joints.size(); ++k) {
       const double d = state_.q[joints[k]] - state_.q[joints[0]];
       e += 0.5 * parameters_.section_coupling_stiffness * d * d;
     }
-  }
-  for (std::size_t a = 0; a < kTwinAxes; ++a) {
     const AxisParameters& p = parameters_.axes[a];
     if (!p.compliance) continue;
-    e += 0.5 * p.motor_inertia * state_.motor_velocity[a] * state_.motor_velocity[a];
     const double gap = p.backlash ? p.backlash_half_gap : 0.0;
     const double twist = state_.motor_position[a] - axis_position(a);
     const double stretch = std::abs(twist) > gap ? twist - std::copysign(gap, twist) : 0.0;

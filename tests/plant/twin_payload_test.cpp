@@ -110,20 +110,17 @@ TEST(Payload, UndampedSwayConservesEnergyToIntegratorTolerance) {
     s.swing_q[0] += 0.1;
     s.swing_q[1] -= 0.05;
     twin.set_state(s);
-    const double e0 = twin.mechanical_energy();
-    double worst = 0;
-    const long steps = std::lround(10.0 / h);
-    for (long n = 0; n < steps; n += steps / 100) {
-      twin.advance(steps / 100);
-      worst = std::max(worst, std::abs(twin.mechanical_energy() - e0));
-    }
-    return worst;
+    return energy_drift(twin, p, 10.0, std::lround(0.1 / h));
   };
-  const double coarse = drift(2e-3), fine = drift(5e-4);
-  // Swing energy ~ m g l (1 - cos 0.1) ~ 100 J; semi-implicit Euler keeps the
-  // error bounded and first order in h.
-  EXPECT_LT(coarse, 1.0);
-  EXPECT_LT(fine, coarse / 3);
+  const EnergyDrift coarse = drift(2e-3), fine = drift(5e-4);
+  // Unlike the free fall, the swing's error is not its half-step lag (that
+  // is a tenth of it) but a steady loss, 0.17 J of ~80 J in 10 s at
+  // 2 ms: the velocity form's error with the two swing angles' mass matrix
+  // changing along the swing, first order in h. So the drift must vanish as
+  // h -> 0: extrapolated from h and h / 4, what is left is the next order,
+  // whose share of the error is about w h = 0.3 % (w = 1.7 rad/s); 5 %.
+  EXPECT_LT(fine.worst, coarse.worst / 3);
+  EXPECT_LT(std::abs(4 * fine.worst - coarse.worst) / 3, 0.05 * coarse.worst);
 }
 
 TEST(Payload, SlewingExcitesSwayThatDecaysWithTheStatedDamping) {

@@ -99,19 +99,18 @@ TEST(Twin, FreeMotionConservesEnergyToIntegratorTolerance) {
       s.stuck.fill(false);
       s.stuck[kCrane] = true;
       twin.set_state(s);
-      const double e0 = twin.mechanical_energy();
-      double worst = 0;
-      const long steps = static_cast<long>(std::lround(0.5 / h));
-      for (long k = 0; k < steps; k += steps / 50) {
-        twin.advance(steps / 50);
-        worst = std::max(worst, std::abs(twin.mechanical_energy() - e0));
-      }
-      return worst;
+      return energy_drift(twin, p, 0.5, 5);
     };
-    const double coarse = drift(1e-3);
-    const double fine = drift(2.5e-4);
-    EXPECT_LT(fine, coarse / 3);  // first-order integrator: error ~ h
-    EXPECT_LT(fine, 1e-4 * 1e6);  // < 100 J against ~1e6 J of potential energy exchanged
+    const EnergyDrift coarse = drift(1e-3), fine = drift(2.5e-4);
+    EXPECT_LT(fine.worst, coarse.worst / 3);  // first-order integrator: error ~ h
+    // The step's own leading error explains the drift (energy_drift). What
+    // it leaves is the mass matrix's change with the configuration, which
+    // the velocity form does not conserve (a slow drift: 9 % of the error
+    // after 0.5 s at h = 1 ms, 13 % at 0.25 ms, measured), and higher
+    // orders; a fifth of the error bounds them. (The fall exchanges 2.8e4 J
+    // of potential energy; the error is 65 J at 1 ms.)
+    EXPECT_LT(coarse.unexplained, 0.2 * coarse.worst);
+    EXPECT_LT(fine.unexplained, 0.2 * fine.worst);
   }
 }
 
@@ -120,6 +119,10 @@ TEST(Twin, TwoInertiaNaturalFrequency) {
   AxisParameters& slew = p.axes[kSlew];
   slew.friction = slew.backlash = false;
   slew.motor_damping = slew.link_damping = slew.hydraulic_stiffness = slew.hydraulic_damping = 0;
+  // Every other axis on its brake: the hand-computed inertia takes them as
+  // rigid with the turret (a basket free to turn on its friction would slip
+  // under the 16 Hz ringing and lower the inertia the slew sees by 0.4 %).
+  for (std::size_t a = 0; a < kTwinAxes; ++a) p.axes[a].brake = a != kSlew;
   Twin twin(urdf(), p);
   twin.set_configuration({}, 0.0);
   TwinState s = twin.state();
@@ -127,18 +130,26 @@ TEST(Twin, TwoInertiaNaturalFrequency) {
   s.stuck[kSlew] = false;
   s.motor_position[kSlew] = 1e-3;  // twist the transmission and let go
   twin.set_state(s);
+  const double h = p.physics_step_s;
   const double Jl = slew_inertia_by_hand(twin.robot());
-  const double expected =
-      std::sqrt(slew.stiffness * (1 / slew.motor_inertia + 1 / Jl)) / (2 * M_PI);
-  // Count zero crossings of the twist over 2 s.
+  const double w = std::sqrt(slew.stiffness * (1 / slew.motor_inertia + 1 / Jl));
+  // Semi-implicit Euler rings at cos(w_d h) = 1 - (w h)^2 / 2, i.e.
+  // w_d = (2 / h) asin(w h / 2): 0.17 % above w at w h = 0.2.
+  const double expected = 2 / h * std::asin(w * h / 2) / (2 * M_PI);
+  // Zero crossings of the twist over 4 s, each placed by linear
+  // interpolation between the steps around it. A sinusoid is straight at
+  // its zero to second order, so each is placed to ~(w h)^2 h / 12 = 7 us:
+  // 2e-6 of the 4 s span. The hook, taken as not following the ringing
+  // (it swings at under 1 Hz), adds its (w_swing / w)^2 share of its few
+  // per cent of J_l, and J_l is 3 % of the mode: below 1e-5. Hence 2e-5.
   int crossings = 0;
   double first = -1, last = -1;
-  double previous = 1e-3;
+  double previous = s.motor_position[kSlew];
   for (int k = 0; k < 2000; ++k) {
     twin.advance(1);
     const double twist = twin.state().motor_position[kSlew] - twin.axis_position(kSlew);
     if (twist * previous < 0) {
-      const double t = twin.state().time_s;
+      const double t = twin.state().time_s - h * twist / (twist - previous);
       if (first < 0) first = t;
       last = t;
       ++crossings;
@@ -146,7 +157,7 @@ TEST(Twin, TwoInertiaNaturalFrequency) {
     previous = twist;
   }
   const double measured = (crossings - 1) / (2 * (last - first));
-  EXPECT_NEAR(measured, expected, 0.01 * expected);
+  EXPECT_NEAR(measured, expected, 2e-5 * expected);
 }
 
 TEST(Twin, BacklashLinkStillInTheGapThenEq1AtReengagement) {

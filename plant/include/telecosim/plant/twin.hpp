@@ -113,9 +113,13 @@ class Twin {
   [[nodiscard]] TwinParameters& mutable_parameters() { return parameters_; }
   [[nodiscard]] const RobotDescription& robot() const;
 
-  /// Kinetic + gravitational potential energy of the links plus the motor
-  /// sides' kinetic and the transmissions' elastic energy [J].
-  [[nodiscard]] double mechanical_energy() const;
+  /// Kinetic energy of the links and of the motor sides [J].
+  [[nodiscard]] double kinetic_energy() const;
+  /// Gravitational potential energy of the links plus the elastic energy of
+  /// the transmissions and the telescope's section couplings [J].
+  [[nodiscard]] double potential_energy() const;
+  /// kinetic_energy() + potential_energy() [J].
+  [[nodiscard]] double mechanical_energy() const { return kinetic_energy() + potential_energy(); }
   /// Effective inertia of the links seen by an axis at the current state.
   [[nodiscard]] double link_inertia(std::size_t axis) const;
   [[nodiscard]] const HydraulicReport& hydraulics() const;
