@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <string>
 #include <vector>
 
 #include "telecosim/plant/twin.hpp"
@@ -14,19 +16,79 @@ namespace {
 
 using namespace test;
 
-/// The oil column rings after a valve opens (damping ratio about 0.1-0.2):
-/// settle for 4 s, then the mean speed of an axis over 1 s and the actuator
-/// position in the middle of that window.
+/// Each axis's speed over one second of steady motion (after `settle_s`)
+/// and the speed its granted flow asks for: `flow_speed(axis, x)` with x
+/// the actuator's position where each step starts (the twin evaluates the
+/// displacement there). Speeds are least-squares slopes over the second.
+///
+/// Oil is conserved step by step: the column's effort grows by
+/// h beta (flow speed - actuator speed at the step's start), and the
+/// actuator moves by h times its speed at the step's end (semi-implicit
+/// Euler), so with F_k the flow's integral and tw the transmission's twist
+///   q_k = q_0 + F_k - (tau_k - tau_0) / beta - (tw_k - tw_0) + h (v_k - v_0)
+/// exactly, while no relief, rate limit or backlash impact intervenes (each
+/// is checked). The slopes obey the same relation; the last term's slope
+/// is bounded by h max|v_k - v_0| sum|t_k| / sum t_k^2.
 struct MeanSpeed {
-  double speed, actuator_position;
+  double speed;       ///< slope of q [rad/s or m/s]
+  double flow_speed;  ///< slope of F
+  double relaxation;  ///< slope of tau / beta + tw
+  double bound;       ///< on the slope of h (v_k - v_0)
 };
-MeanSpeed mean_speed(Twin& twin, std::size_t axis) {
-  twin.advance(2000);
-  const double q0 = twin.axis_position(axis);
-  twin.advance(250);
-  const double x = twin.actuator_position(axis);
-  twin.advance(250);
-  return {(twin.axis_position(axis) - q0) / 1.0, x};
+std::vector<MeanSpeed> mean_speeds(Twin& twin, const std::vector<std::size_t>& axes,
+                                   const std::function<double(std::size_t, double)>& flow_speed,
+                                   double settle_s = 4.0) {
+  const double h = twin.parameters().physics_step_s;
+  twin.advance(std::lround(settle_s / h));
+  const int n = 500;
+  auto actuator_speed = [&](std::size_t a) {
+    return twin.parameters().axes[a].compliance ? twin.state().motor_velocity[a]
+                                                : twin.axis_velocity(a);
+  };
+  double s_tt = 0, s_abs = 0;  // sum t_k^2, sum |t_k|, t_k about the middle
+  for (int k = 0; k <= n; ++k) {
+    s_tt += std::pow((k - n / 2.0) * h, 2);
+    s_abs += std::abs((k - n / 2.0) * h);
+  }
+  const std::size_t m = axes.size();
+  std::vector<double> s_q(m, 0), s_f(m, 0), s_relax(m, 0), flow(m, 0), v0(m), dv(m, 0);
+  for (std::size_t i = 0; i < m; ++i) v0[i] = actuator_speed(axes[i]);
+  for (int k = 0; k <= n; ++k) {
+    const double t = (k - n / 2.0) * h;
+    for (std::size_t i = 0; i < m; ++i) {
+      const std::size_t a = axes[i];
+      const AxisParameters& p = twin.parameters().axes[a];
+      const double twist =
+          p.compliance ? twin.state().motor_position[a] - twin.axis_position(a) : 0;
+      s_q[i] += t * twin.axis_position(a);
+      s_f[i] += t * flow[i];
+      s_relax[i] += t * (twin.effort(a) / p.hydraulic_stiffness + twist);
+      dv[i] = std::max(dv[i], std::abs(actuator_speed(a) - v0[i]));
+      flow[i] += h * flow_speed(a, twin.actuator_position(a));
+    }
+    if (k == n) break;
+    const TwinState before = twin.state();
+    twin.advance(1);
+    for (std::size_t a : axes) {
+      const AxisParameters& p = twin.parameters().axes[a];
+      EXPECT_FALSE(twin.saturated(a)) << p.name;
+      if (p.max_effort_rate > 0) {
+        EXPECT_LT(std::abs(twin.effort(a) - before.effort[a]), h * p.max_effort_rate) << p.name;
+      }
+      EXPECT_FALSE(before.in_gap[a] && !twin.state().in_gap[a]) << p.name << ": an impact";
+    }
+  }
+  std::vector<MeanSpeed> v(m);
+  for (std::size_t i = 0; i < m; ++i) {
+    v[i] = {s_q[i] / s_tt, s_f[i] / s_tt, s_relax[i] / s_tt, h * dv[i] * s_abs / s_tt};
+  }
+  return v;
+}
+
+/// The relation above, to its bound and the sums' rounding.
+void expect_flow_conserved(const MeanSpeed& v, const std::string& what) {
+  EXPECT_NEAR(v.speed, v.flow_speed - v.relaxation, v.bound + 1e-9 * std::abs(v.flow_speed))
+      << what;
 }
 
 double quantised(double command) { return drive_fraction(quantise_drive(command)); }
@@ -42,11 +104,13 @@ TEST(TwinHydraulics, OneAxisAloneGetsItsFullValveFlow) {
   Twin twin(urdf(), parameters());
   twin.set_configuration({0, 0.3, 2.0, -0.3, 0, 0, 1.0}, 0.0);
   twin.set_command(kSlew, 1.0);
-  const MeanSpeed v = mean_speed(twin, kSlew);
   const ActuatorParameters& slew = twin.parameters().axes[kSlew].actuator;
+  const MeanSpeed v = mean_speeds(
+      twin, {kSlew},
+      [&](std::size_t, double) { return slew.valve_flow_m3_s / slew.motor_displacement; },
+      8.0)[0];  // past the start's overshoot through the backlash (7 s)
   EXPECT_DOUBLE_EQ(twin.hydraulics().supply.sharing, 1.0);
-  EXPECT_NEAR(v.speed, slew.valve_flow_m3_s / slew.motor_displacement,
-              2e-3 * slew.valve_flow_m3_s / slew.motor_displacement);
+  expect_flow_conserved(v, "slew");
 }
 
 TEST(TwinHydraulics, AxesBeyondThePumpShareItsFlowInProportion) {
@@ -63,21 +127,15 @@ TEST(TwinHydraulics, AxesBeyondThePumpShareItsFlowInProportion) {
       twin.set_command(a, 1.0);
       demand += p.axes[a].actuator.valve_flow_m3_s;
     }
-    twin.advance(2000);                                  // 4 s: steady motion
     const double share = p.pump.max_flow_m3_s / demand;  // 0.769 and 0.526
+    const std::vector<MeanSpeed> v = mean_speeds(twin, axes, [&](std::size_t a, double x) {
+      return share * p.axes[a].actuator.valve_flow_m3_s / p.axes[a].actuator.displacement(x, 1);
+    });
     ASSERT_LT(twin.hydraulics().supply.pump_pressure_Pa,
               p.pump.power_limit_W / p.pump.max_flow_m3_s);
     EXPECT_NEAR(twin.hydraulics().supply.sharing, share, 1e-12);
-    std::vector<double> q0, x;
-    for (std::size_t a : axes) q0.push_back(twin.axis_position(a));
-    twin.advance(250);
-    for (std::size_t a : axes) x.push_back(twin.actuator_position(a));
-    twin.advance(250);
     for (std::size_t i = 0; i < axes.size(); ++i) {
-      const ActuatorParameters& act = p.axes[axes[i]].actuator;
-      const double expected = share * act.valve_flow_m3_s / act.displacement(x[i], 1);
-      EXPECT_NEAR(twin.axis_position(axes[i]) - q0[i], expected, 5e-3 * expected)
-          << p.axes[axes[i]].name;
+      expect_flow_conserved(v[i], p.axes[axes[i]].name);
     }
   }
 }
@@ -200,10 +258,11 @@ TEST(TwinHydraulics, LuffSpeedAtConstantFlowFollowsThePinTriangle) {
     twin.set_configuration({0, q, 2.0, q, 0, 0, 1.0}, 0.0);
     const ActuatorParameters& luff = twin.parameters().axes[kLuff].actuator;
     twin.set_command(kLuff, 0.4);
-    const MeanSpeed v = mean_speed(twin, kLuff);
-    const double expected = quantised(0.4) * luff.valve_flow_m3_s /
-                            (luff.bore_area_m2 * lever_arm_by_hand(luff, v.actuator_position));
-    EXPECT_NEAR(v.speed, expected, 5e-3 * expected) << q;
+    const MeanSpeed v = mean_speeds(twin, {kLuff}, [&](std::size_t, double x) {
+      return quantised(0.4) * luff.valve_flow_m3_s /
+             (luff.bore_area_m2 * lever_arm_by_hand(luff, x));
+    })[0];
+    expect_flow_conserved(v, "slew");
   }
 }
 
@@ -214,8 +273,11 @@ TEST(TwinHydraulics, HoldingPressureIsTheStaticTorqueOverAreaAndLeverArm) {
     const double hold = twin.holding_efforts()[kLuff];
     twin.advance(1);
     const ActuatorParameters& luff = twin.parameters().axes[kLuff].actuator;
-    const double by_hand = hold / (luff.bore_area_m2 * lever_arm_by_hand(luff, q));
-    EXPECT_NEAR(twin.hydraulics().load_pressure_Pa[kLuff], by_hand, 2e-3 * by_hand) << q;
+    // The lever arm where the cylinder is: at the link's angle plus the
+    // transmission's twist under the holding torque.
+    const double by_hand =
+        hold / (luff.bore_area_m2 * lever_arm_by_hand(luff, twin.actuator_position(kLuff)));
+    EXPECT_NEAR(twin.hydraulics().load_pressure_Pa[kLuff], by_hand, 1e-12 * by_hand) << q;
     EXPECT_FALSE(twin.saturated(kLuff));
   }
 }
