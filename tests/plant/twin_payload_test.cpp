@@ -207,8 +207,8 @@ TEST(Payload, ItsInertiaLowersTheLuffTwoInertiaFrequencyAsByHand) {
       twin.advance(1);
       const double x = twin.state().motor_position[kLuff] - twin.axis_position(kLuff) -
                        s.effort[kLuff] / luff.stiffness;
-      if (n > 0 && x * previous < 0) {
-        const double t = twin.state().time_s;
+      if (n > 0 && x * previous < 0) {  // placed by linear interpolation
+        const double t = twin.state().time_s - p.physics_step_s * x / (x - previous);
         if (first < 0) first = t;
         last = t;
         ++crossings;
@@ -250,12 +250,19 @@ TEST(Payload, ItsInertiaLowersTheLuffTwoInertiaFrequencyAsByHand) {
   const double added = m * v.z() * v.z() + (mt * It_c / (It_c + mt * lt * lt) -
                                             hook.mass_kg * Ih / (Ih + hook.mass_kg * lh * lh)) *
                                                v.head<2>().squaredNorm();
-  // f ~ sqrt(K / J_l): J_l from the unloaded frequency, then the ratio.
+  // f ~ sqrt(K / J_l): J_l from the unloaded frequency, then the ratio
+  // (which also cancels the step's frequency error, (w h)^2 / 24 at both,
+  // to 1e-8).
   const double K = p.axes[kLuff].stiffness;
   const double J_empty = K / std::pow(2 * kPi * empty, 2);
   const double expected = std::sqrt(K / (J_empty + added)) / (2 * kPi);
   EXPECT_LT(loaded, empty * 0.95);
-  EXPECT_NEAR(loaded, expected, 0.005 * expected);
+  // The model takes the pendulum as not following at all at 3.7 Hz; it
+  // swings at 0.26 Hz, so its horizontal reduced mass responds with
+  // 1 / (1 - (w_swing / w)^2) - 1 = 0.5 % more: 3e-5 of the frequency. The
+  // measured difference is of that order (3.5e-5); other effects of the
+  // rigid-cable model are of that size too, so 2e-4 bounds them with room.
+  EXPECT_NEAR(loaded, expected, 2e-4 * expected);
 }
 
 }  // namespace
