@@ -58,15 +58,44 @@ TEST(ClosedLoop, FopidPRejectsAConstantLoadWithFiniteMemory) {
 TEST(ClosedLoop, FopidPWithOustaloupConvergesAlgebraically) {
   // The Oustaloup filter remembers down to omega_b = 1e-4 rad/s: like a true
   // fractional operator, the error then decays as a power of t, not
-  // exponentially. It still goes to zero.
+  // exponentially. In a linear loop (no saturation) the load's error is
+  // E(s) = -d / (s (1/G + C)); at low frequency 1/G ~ s and
+  // C ~ K_i s^-lambda + K_p, so
+  //   E(s) = -(d / K_i) s^(lambda-1) sum_k (-K_p / K_i)^k s^(k lambda),
+  // and, term by term (s^a <-> t^(-a-1) / Gamma(-a)),
+  //   e(t) = -(d / K_i) sum_k (-K_p / K_i)^k t^(-(k+1) lambda) / Gamma(1 - (k+1) lambda).
+  // lambda = 1.03 is near an integer, where 1 / Gamma(1 - lambda) vanishes:
+  // the tail is small (3e-5 at 60 s for d = 0.3) and it tests the operator's
+  // order as well as its gain. (With saturation the tail keeps the power
+  // law but its amplitude depends on the history.)
   LoopSettings s;
   s.fractional.method = FractionalMethod::kOustaloup;
-  FopidP early(FopidGains{}, s);
-  FopidP late(FopidGains{}, s);
-  const double e60 = steady_error(early, 0.01, -0.3, 60.0);
-  const double e600 = steady_error(late, 0.01, -0.3, 600.0);
-  EXPECT_LT(e600, 2e-5);
-  EXPECT_LT(e600, e60 / 5);
+  s.output_min = -1e9;
+  s.output_max = 1e9;
+  FopidP c(FopidGains{}, s);
+  const FopidGains g;
+  const double load = -0.3, h = 0.01;
+  auto asymptote = [&](double t) {
+    double sum = 0;
+    for (int k = 0; k < 3; ++k) {
+      const double order = (k + 1) * g.lambda;
+      sum += std::pow(-g.kp / g.ki, k) * std::pow(t, -order) / std::tgamma(1 - order);
+    }
+    return -load / g.ki * sum;
+  };
+  IntegratingLag plant;
+  for (int n = 0; n <= 12000; ++n) {
+    const double error = 0.5 - plant.x;
+    const double t = n * h;
+    // At 60 s and 120 s: 1/t is inside the band where the filter matches
+    // s^q to 0.1 dB (1.2 % on the tail's gain), and the terms left out
+    // (k >= 3, the lag's T s^2, the derivative and prediction paths, all
+    // faster than t^(-3 lambda)) are below 0.5 %: 2 %. Measured 1.0 %, 0.3 %.
+    if (n == 6000 || n == 12000) {
+      EXPECT_NEAR(error, asymptote(t), 0.02 * std::abs(asymptote(t))) << "t = " << t;
+    }
+    plant.step(c.update(error, plant.x) + load, h);
+  }
 }
 
 TEST(ClosedLoop, FopidPWithAFractionalIntegralBelowOneStillRejectsTheLoad) {
