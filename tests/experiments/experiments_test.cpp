@@ -208,12 +208,12 @@ bool has(const CsvTable& t, const std::string& name) {
   return std::find(t.names.begin(), t.names.end(), name) != t.names.end();
 }
 
-/// IAE summed over the recorded axes.
-double iae(const CsvTable& t) {
+/// IAE of one axis, or summed over the recorded axes ("").
+double iae(const CsvTable& t, const std::string& only = "") {
   double sum = 0;
   const auto& time = t.column("time");
   for (const char* axis : {"slew", "luff", "extension", "fork", "basket", "crane", "winch"}) {
-    if (!has(t, std::string("plant.q.") + axis)) continue;
+    if (!has(t, std::string("plant.q.") + axis) || (!only.empty() && only != axis)) continue;
     const auto& r = t.column(std::string("ref.ref.") + axis);
     const auto& q = t.column(std::string("plant.q.") + axis);
     for (std::size_t k = 1; k < time.size(); ++k) {
@@ -230,19 +230,15 @@ double law_difference(const std::string& file, double stop) {
 }
 
 TEST_P(Experiments, TheFastTwinAgreesWithTheReferenceIntegration) {
-  // Encoder counts of telehandler.yaml.
-  const std::map<std::string, double> counts{
-      {"slew", 9.587e-5},   {"luff", 1e-4},  {"extension", 1e-3}, {"fork", 1e-4},
-      {"basket", 1.534e-3}, {"crane", 1e-4}, {"winch", 1e-3}};
   const fs::path reference = reference_parameters();
   const std::string use_reference = "plant.parameter_file=" + reference.string();
-  // Table 2's scenarios, whole, on the axes each one moves and scores. The
-  // loops see the same int8 drive and encoder counts; the held mass matrix
-  // moves a reading by a count now and then and the loop carries it on:
-  // measured at most 10 counts (the fork, FOPID-P step response), and the
-  // IAE within 0.3 %. (Axes a scenario only holds drift further, up to 47
-  // counts of the slew in the disturbance run: the phase of a backlash
-  // limit cycle follows any difference, docs/performance.md.)
+  // Table 2's scenarios, whole, on the axes each one moves and scores. What
+  // the experiment measures is the IAE of one law against the other: the
+  // integration may move it by a tenth of that difference at most, on each
+  // scored axis and in total, so that no comparison of the paper changes.
+  // (Positions are not compared sample by sample: the loops see the same
+  // int8 drive and encoder counts, and one reading a count apart, which the
+  // held mass matrix causes now and then, is carried on by the loop.)
   struct Scenario {
     std::string file;
     double stop;
@@ -252,20 +248,16 @@ TEST_P(Experiments, TheFastTwinAgreesWithTheReferenceIntegration) {
        std::vector<Scenario>{{"step_response.yaml", 12.0, {"slew", "luff", "extension", "fork"}},
                              {"disturbance.yaml", 30.0, {"luff"}},
                              {"variable_setpoint.yaml", 25.0, {"luff", "extension"}}}) {
-    const CsvTable fast = run_example(sc.file, GetParam(), sc.stop);
+    const CsvTable pid = run_example(sc.file, "pid", sc.stop);
+    const CsvTable fopid_p = run_example(sc.file, "fopid_p", sc.stop);
+    const CsvTable& fast = GetParam() == "pid" ? pid : fopid_p;
     const CsvTable ref = run_example(sc.file, GetParam(), sc.stop, {use_reference});
     ASSERT_EQ(fast.rows(), ref.rows());
     for (const std::string& axis : sc.axes) {
-      const auto& x = fast.column("plant.q." + axis);
-      const auto& y = ref.column("plant.q." + axis);
-      double worst = 0;
-      for (std::size_t k = 0; k < x.size(); ++k) worst = std::max(worst, std::abs(x[k] - y[k]));
-      EXPECT_LE(worst, 12 * counts.at(axis)) << sc.file << " " << axis;
+      const double laws = std::abs(iae(pid, axis) - iae(fopid_p, axis));
+      EXPECT_NEAR(iae(fast, axis), iae(ref, axis), 0.1 * laws) << sc.file << " " << axis;
     }
-    // What the experiment measures is the IAE of one law against the other
-    // (Table 2): the integration may move it by a tenth of that difference
-    // at most, so that no comparison of the paper changes.
-    EXPECT_NEAR(iae(fast), iae(ref), 0.1 * law_difference(sc.file, sc.stop)) << sc.file;
+    EXPECT_NEAR(iae(fast), iae(ref), 0.1 * std::abs(iae(pid) - iae(fopid_p))) << sc.file;
   }
   // The 600 s pick-and-place: a difference at the rounding level (the fast
   // path with a fresh mass matrix every step, whose equations are Simbody's

@@ -322,42 +322,52 @@ namespace {
 
 TEST(Twin, FastIntegrationFollowsTheReference) {
   // The same commands (every axis moving, a panel picked up at 20 s and set
-  // down at 45 s) on both integrations, open loop for 60 s: no feedback
-  // pulls the two back together. The fast path's approximation is the mass
-  // matrix held for 10 ms. Until the telescope hits its end stop (40.4 s)
-  // the axes agree within four encoder counts; the inelastic impact of the
-  // head and the swinging panel, followed by stick-slip, amplifies the
-  // difference to about ten counts of the fork (with the matrix fresh every
-  // step it stays within two: the held matrix is the origin).
-  TwinParameters fast = parameters(), reference = parameters();
-  fast.integration = Integration::kFast;
-  reference.integration = Integration::kReference;
-  Twin a(urdf(), fast), b(urdf(), reference);
-  const std::array<double, kTwinAxes> pose{0, 0.5, 3, 0.3, 0, 0, 2};
-  a.set_configuration(pose, 0);
-  b.set_configuration(pose, 0);
-  std::array<double, kTwinAxes> before{}, worst{};
-  for (int k = 0; k < 6000; ++k) {  // 60 s at 100 Hz
-    const double t = 0.01 * k;
-    for (Twin* twin : {&a, &b}) {
-      for (std::size_t axis = 0; axis < kTwinAxes; ++axis) {
-        twin->set_command(axis, 0.5 * std::sin(0.4 * t + static_cast<double>(axis)));
+  // down at 45 s, the telescope into its end stop at 40.4 s) on both
+  // integrations, open loop for 60 s: no feedback pulls the two back
+  // together.
+  auto worst_difference = [](double mass_matrix_refresh_s) {
+    TwinParameters fast = parameters(), reference = parameters();
+    fast.integration = Integration::kFast;
+    fast.mass_matrix_refresh_s = mass_matrix_refresh_s;
+    reference.integration = Integration::kReference;
+    Twin a(urdf(), fast), b(urdf(), reference);
+    const std::array<double, kTwinAxes> pose{0, 0.5, 3, 0.3, 0, 0, 2};
+    a.set_configuration(pose, 0);
+    b.set_configuration(pose, 0);
+    std::array<double, kTwinAxes> worst{};
+    for (int k = 0; k < 6000; ++k) {  // 60 s at 100 Hz
+      const double t = 0.01 * k;
+      for (Twin* twin : {&a, &b}) {
+        for (std::size_t axis = 0; axis < kTwinAxes; ++axis) {
+          twin->set_command(axis, 0.5 * std::sin(0.4 * t + static_cast<double>(axis)));
+        }
+        twin->set_payload(t >= 20 && t < 45 ? 400.0 : 0.0);
+        twin->advance(5);
       }
-      twin->set_payload(t >= 20 && t < 45 ? 400.0 : 0.0);
-      twin->advance(5);
+      for (std::size_t axis = 0; axis < kTwinAxes; ++axis) {
+        worst[axis] =
+            std::max(worst[axis], std::abs(a.axis_position(axis) - b.axis_position(axis)));
+      }
     }
-    for (std::size_t axis = 0; axis < kTwinAxes; ++axis) {
-      const double d = std::abs(a.axis_position(axis) - b.axis_position(axis));
-      worst[axis] = std::max(worst[axis], d);
-      if (t < 40) before[axis] = std::max(before[axis], d);
-    }
-  }
-  EXPECT_FALSE(a.fault());
-  EXPECT_FALSE(b.fault());
+    EXPECT_FALSE(a.fault());
+    EXPECT_FALSE(b.fault());
+    return worst;
+  };
+  const TwinParameters p = parameters();
+  // With a fresh mass matrix every step the fast path evaluates the same
+  // equations as Simbody (M and b to 1e-10): through stick-slip, impacts
+  // and the panel, the runs stay together far below a count (measured
+  // 5e-6 counts); 1e-4 of a count would show any difference in the laws.
+  const auto fresh = worst_difference(p.physics_step_s);
+  // With M held for 10 ms (the default) a break-away or a stick now and
+  // then falls a step apart, and each such event moves an axis by a step's
+  // motion, up to ten counts here. The budget it must stay within is a
+  // tenth of the placement budget the experiments hold the closed loop to
+  // (0.05 rad or m, experiments_test), like the IAE there.
+  const auto held = worst_difference(p.mass_matrix_refresh_s);
   for (std::size_t axis = 0; axis < kTwinAxes; ++axis) {
-    const double count = fast.axes[axis].encoder.resolution;
-    EXPECT_LE(before[axis], 4 * count) << fast.axes[axis].name;
-    EXPECT_LE(worst[axis], 12 * count) << fast.axes[axis].name;
+    EXPECT_LE(fresh[axis], 1e-4 * p.axes[axis].encoder.resolution) << p.axes[axis].name;
+    EXPECT_LE(held[axis], 0.1 * 0.05) << p.axes[axis].name;
   }
 }
 
