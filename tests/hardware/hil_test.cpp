@@ -250,12 +250,15 @@ TEST(HardwareInTheLoop, TheExampleSwapsOnlyThePlant) {
   EXPECT_EQ(only_hil[2], "  file: ../results/hil_step_response.csv");
 }
 
-/// How closely two closed-loop runs of the step scenario agree when their
-/// sensor readings differ by the protocol's re-quantisation (see below).
-const std::vector<std::pair<const char*, double>> kAgreement{
-    {"plant.q.slew", 30 * 9.6e-5}, {"plant.q.luff", 1e-3},           {"plant.q.extension", 2e-3},
-    {"plant.q.fork", 1.5e-3},      {"plant.q.basket", 6 * 1.534e-3}, {"plant.q.crane", 1e-4},
-    {"plant.q.winch", 2e-3}};
+/// How closely two closed-loop runs of the step scenario must agree when
+/// their sensor readings differ by the protocol's re-quantisation (see
+/// below): by a tenth of the placement budget the experiments hold the
+/// closed loop to (0.05 rad or m, experiments_test), as the fast twin
+/// against its reference integration.
+constexpr double kAgreement = 0.1 * 0.05;
+const std::vector<const char*> kAgreeingColumns{
+    "plant.q.slew",   "plant.q.luff",  "plant.q.extension", "plant.q.fork",
+    "plant.q.basket", "plant.q.crane", "plant.q.winch"};
 
 struct Rig {
   explicit Rig(const std::vector<std::string>& vbus_options = {}, const std::string& name = "")
@@ -282,16 +285,15 @@ TEST(HardwareInTheLoop, StepScenarioMatchesTheTwinWithinTheProtocolResolution) {
   // The loops see the same int8 drive and the same sensor readings, except
   // that the gateway re-quantises them to 1e-5 (<= 5e-6 rad or m). That
   // difference flips an int8 command now and then (one count = 1/127 of the
-  // valve), and the loop carries the flip on: the bound is a few encoder
-  // counts of each axis (9.6e-5 rad slew, 1e-4 rad luff/fork, 1 mm
-  // extension/winch, 1.5e-3 rad basket), measured 2e-4 rad, 5e-4 rad
-  // (the over-centre valve meters the luff's lowering), 1 mm, 1e-3 rad,
-  // 1.5e-3 rad, 0.
-  for (const auto& [column, bound] : kAgreement) {
+  // valve), and the loop carries the flip on by a few encoder counts:
+  // measured 2e-4 rad slew, 5e-4 rad luff (the over-centre valve meters its
+  // lowering), 1 mm extension, 1e-3 rad fork, 1.5e-3 rad basket (one of its
+  // counts), 0 crane and winch.
+  for (const char* column : kAgreeingColumns) {
     double worst = 0;
     for (std::size_t k = 0; k < h.rows(); ++k)
       worst = std::max(worst, std::abs(h.column(column)[k] - t.column(column)[k]));
-    EXPECT_LE(worst, bound) << column;
+    EXPECT_LE(worst, kAgreement) << column;
   }
   // And the machine really followed the step (0.2 rad on the slew).
   // (stiction leaves both about 0.03 rad short).
@@ -478,13 +480,12 @@ TEST(HardwareInTheLoop, ThroughSocketcandTheRunIsTheSameAsThroughTheUnixBus) {
   ASSERT_EQ(y.rows(), x.rows());
   // Both transports carry the frames intact; the runs differ only by how
   // many bring-up cycles (machine at rest) passed before the ECU answered,
-  // so they agree to the same few encoder counts as the twin comparison.
-  for (const auto& [column, bound] : kAgreement) {
+  // so they agree as the twin comparison must.
+  for (const char* column : kAgreeingColumns) {
     double worst = 0;
     for (std::size_t k = 0; k < x.rows(); ++k)
       worst = std::max(worst, std::abs(x.column(column)[k] - y.column(column)[k]));
-    EXPECT_LE(worst, bound) << column;
-    std::printf("%s: worst difference %.3g\n", column, worst);
+    EXPECT_LE(worst, kAgreement) << column;
   }
 }
 
