@@ -55,6 +55,7 @@ add_subdirectory(hardware)
 add_subdirectory(plant)
 add_subdirectory(master)
 add_subdirectory(commissioning)
+add_subdirectory(web)
 add_subdirectory(examples)
 
 if(TELECOSIM_BUILD_TESTS)

@@ -24,7 +24,14 @@ packages=(
   libeigen3-dev libsimbody-dev liburdfdom-dev liburdfdom-headers-dev libtinyxml-dev
   # examples: figures; hardware tests: an independent socketcand client
   python3-matplotlib python3-can
+  # viewer tests: a real browser (puppeteer-core drives it)
+  chromium
 )
+# The viewer is bundled with node (web/); a node already installed (with its
+# own npm) is used as it is, else Debian's.
+if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
+  packages+=(nodejs npm)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
@@ -35,13 +42,21 @@ done
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages present"
-  exit 0
+else
+  echo "install-deps: installing ${missing[*]}"
+  SUDO=""
+  if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+  echo "install-deps: done"
 fi
 
-echo "install-deps: installing ${missing[*]}"
-SUDO=""
-if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
-echo "install-deps: done"
+# The viewer's npm packages, exactly as web/package-lock.json pins them.
+web="$(cd "$(dirname "$0")/../web" && pwd)"
+stamp="$web/node_modules/.installed-lock.json"
+if ! cmp -s "$web/package-lock.json" "$stamp" 2>/dev/null; then
+  echo "install-deps: npm ci in web/"
+  (cd "$web" && npm ci --no-audit --no-fund --loglevel=error)
+  cp "$web/package-lock.json" "$stamp"
+fi

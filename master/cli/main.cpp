@@ -26,6 +26,7 @@
 #include "telecosim/master/single_fmu.hpp"
 #include "telecosim/master/ssp.hpp"
 #include "telecosim/master/system.hpp"
+#include "telecosim/view/page.hpp"
 #include "tune_command.hpp"
 
 namespace {
@@ -41,6 +42,29 @@ extern "C" void on_signal(int) { g_stop.store(true); }
 /// the results (exit 130), instead of killing the process mid-write.
 void stop_on_signals() {
   for (int s : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) std::signal(s, on_signal);
+}
+
+/// `telecosim view`: the runs' page, written next to the first run.
+int view_runs(const std::vector<std::string>& results, std::string output, const std::string& urdf,
+              const std::string& parameters, std::string title) {
+  namespace view = telecosim::view;
+  const view::Machine machine = view::machine_from_twin(urdf, parameters);
+  std::vector<view::RunTable> runs;
+  for (const std::string& r : results) {
+    runs.push_back({fs::path(r).filename().string(), r, read_csv(r)});
+  }
+  if (output.empty()) output = fs::path(results[0]).replace_extension(".html").string();
+  if (title.empty()) {
+    for (const auto& r : runs) title += (title.empty() ? "" : " vs ") + r.name;
+  }
+  const std::string html = view::page(runs, machine, title);
+  std::ofstream out(output, std::ios::binary);
+  out << html;
+  out.close();
+  if (!out) throw std::runtime_error(output + ": cannot write the page");
+  std::printf("%s: %zu run(s), %.1f MB\n", output.c_str(), runs.size(),
+              static_cast<double>(html.size()) / 1e6);
+  return 0;
 }
 
 /// `telecosim ecu`: serve the virtual ECU on a bus until Ctrl-C or until the
@@ -469,6 +493,21 @@ int main(int argc, char** argv) {
   ecu_cmd->add_option("--step", ecu_step_s, "machine time per SYNC (or per real-time tick) [s]");
   ecu_cmd->add_flag("--real-time", ecu_real_time, "step on the wall clock instead of on SYNC");
 
+  std::vector<std::string> view_results;
+  std::string view_output, view_title;
+  std::string view_urdf = TELECOSIM_PLANT_RESOURCES "/telehandler.urdf";
+  std::string view_parameters = TELECOSIM_PLANT_RESOURCES "/telehandler.yaml";
+  auto* view_cmd = app.add_subcommand(
+      "view", "write one self-contained HTML page that replays runs in 3D with their plots");
+  view_cmd->add_option("results", view_results, "results CSV (two or more: side by side)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  view_cmd->add_option("-o,--output", view_output, "the page (default: RESULTS with .html)");
+  view_cmd->add_option("--urdf", view_urdf, "URDF of the machine")->check(CLI::ExistingFile);
+  view_cmd->add_option("--parameters", view_parameters, "twin parameters (the panel's size)")
+      ->check(CLI::ExistingFile);
+  view_cmd->add_option("--title", view_title, "the page's title");
+
   CLI11_PARSE(app, argc, argv);
   auto split = [](const std::string& text) {
     std::vector<std::string> parts;
@@ -509,6 +548,9 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "relayed %ld frames, dropped %ld, corrupted %ld\n", bus.relayed(),
                    bus.dropped(), bus.corrupted());
       return 0;
+    }
+    if (*view_cmd) {
+      return view_runs(view_results, view_output, view_urdf, view_parameters, view_title);
     }
     if (*ecu_cmd) return run_ecu(ecu_bus, ecu_urdf, ecu_parameters, ecu_step_s, ecu_real_time);
     if (*compare_cmd) {

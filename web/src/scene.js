@@ -1,0 +1,222 @@
+// The machine in 3D: one robot per run from the URDF (three.js and
+// urdf-loader), a ghost of the reference pose, the cable, the panel and its
+// sway. The URDF is z-up; the scene is three.js's y-up.
+import * as THREE from 'three';
+import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import URDFLoader from 'urdf-loader';
+
+const kWinchJoint = 'winch_link_to_basket_crane_link';
+const kHookLink = 'winch_link';
+const kCraneLink = 'basket_crane_link';
+export const kTipLink = 'armFork_link';
+
+function parseRobot(urdf) {
+  const loader = new URDFLoader();
+  loader.parseCollision = false;
+  const robot = loader.parse(urdf);
+  // Show what was recorded, even past a limit (a limit is the twin's to keep).
+  for (const joint of Object.values(robot.joints)) joint.ignoreLimits = true;
+  return robot;
+}
+
+/** The ghost: the same robot, see-through, drawn over the real one. */
+function ghostOf(robot) {
+  const material = new THREE.MeshBasicMaterial({
+    color: 0x3d7bff,
+    transparent: true,
+    opacity: 0.22,
+    depthWrite: false,
+  });
+  robot.traverse((o) => {
+    if (o.isMesh) o.material = material;
+  });
+  return robot;
+}
+
+/** One run's machine: robot, optional ghost, cable and panel. */
+class Machine {
+  constructor(urdf, panel, offsetY, withGhost) {
+    this.group = new THREE.Group();
+    this.group.position.set(0, 0, offsetY);  // side by side across the scene
+    this.robot = parseRobot(urdf);
+    this.robot.rotation.x = -Math.PI / 2;     // z-up URDF in a y-up scene
+    this.group.add(this.robot);
+    this.ghost = withGhost ? ghostOf(parseRobot(urdf)) : null;
+    if (this.ghost) {
+      this.ghost.rotation.x = -Math.PI / 2;
+      this.group.add(this.ghost);
+    }
+    // The cable: from the winch joint's origin to the hook.
+    const cableGeometry = new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(), new THREE.Vector3()]);
+    this.cable = new THREE.Line(cableGeometry, new THREE.LineBasicMaterial({ color: 0x222222 }));
+    this.group.add(this.cable);
+    // The panel hangs below the hook (a child of it, so it swings with it).
+    const size = panel.size_m;
+    this.panel = new THREE.Mesh(
+      new THREE.BoxGeometry(size[0], size[1], size[2]),
+      new THREE.MeshStandardMaterial({ color: 0xd9dde2, roughness: 0.8 }),
+    );
+    this.panel.position.set(0, 0, -panel.hook_to_panel_centre_m);
+    this.panel.visible = false;
+    const hook = this.robot.links[kHookLink];
+    if (hook) hook.add(this.panel);
+    this.saturatedMaterial = new THREE.MeshStandardMaterial({ color: 0xe0301e, emissive: 0x600000 });
+    this.originalMaterials = new Map();
+  }
+
+  /** Sets every joint; `swing` = [about x, about y] of the cable top, or null. */
+  setPose(robot, joints, swing) {
+    for (const [name, value] of Object.entries(joints)) {
+      const joint = robot.joints[name];
+      if (joint) joint.setJointValue(value);
+    }
+    const winch = robot.joints[kWinchJoint];
+    if (winch && swing) {
+      // The twin's swing turns the cable about the cable frame's x, then y,
+      // at the cable's top: rotate the winch joint's frame there and move
+      // the hook along the rotated axis.
+      const q = winch.jointValue[0];
+      const r = new THREE.Quaternion().setFromEuler(new THREE.Euler(swing[0], swing[1], 0, 'XYZ'));
+      winch.quaternion.copy(winch.origQuaternion).multiply(r);
+      const along = winch.axis.clone().applyQuaternion(winch.quaternion).multiplyScalar(q);
+      winch.position.copy(winch.origPosition).add(along);
+    }
+  }
+
+  update(joints, refJoints, swing, payloadKg, saturatedLinks) {
+    this.setPose(this.robot, joints, swing);
+    if (this.ghost) {
+      this.ghost.visible = refJoints !== null;
+      if (refJoints) this.setPose(this.ghost, refJoints, null);
+    }
+    this.panel.visible = payloadKg > 0;
+    // Saturated axes: their moving link drawn in red.
+    for (const [link, saturated] of saturatedLinks) this.highlight(link, saturated);
+    this.group.updateMatrixWorld(true);
+    const winch = this.robot.joints[kWinchJoint];
+    const hook = this.robot.links[kHookLink];
+    if (winch && hook) {
+      const top = winch.parent.localToWorld(winch.origPosition.clone());
+      const bottom = hook.getWorldPosition(new THREE.Vector3());
+      this.cable.geometry.setFromPoints([this.group.worldToLocal(top), this.group.worldToLocal(bottom)]);
+    }
+  }
+
+  highlight(linkName, on) {
+    const link = this.robot.links[linkName];
+    if (!link) return;
+    link.children.forEach((c) => {
+      c.traverse((o) => {
+        if (!o.isMesh || o === this.panel) return;
+        if (!this.originalMaterials.has(o)) this.originalMaterials.set(o, o.material);
+        o.material = on ? this.saturatedMaterial : this.originalMaterials.get(o);
+      });
+    });
+  }
+
+  /** A link's origin in the URDF's base frame (z up) [m]. */
+  linkPosition(name) {
+    const link = this.robot.links[name];
+    const world = link.getWorldPosition(new THREE.Vector3());
+    const local = this.robot.worldToLocal(world);
+    return [local.x, local.y, local.z];
+  }
+}
+
+export class Scene {
+  constructor(container, urdf, panel, runs) {
+    this.container = container;
+    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    this.renderer.setPixelRatio(window.devicePixelRatio || 1);
+    this.renderer.setClearColor(0xf4f6f8);
+    container.appendChild(this.renderer.domElement);
+    this.scene = new THREE.Scene();
+    this.scene.add(new THREE.HemisphereLight(0xffffff, 0x8a8f96, 1.6));
+    const sun = new THREE.DirectionalLight(0xffffff, 1.6);
+    sun.position.set(20, 40, 25);
+    this.scene.add(sun);
+    const grid = new THREE.GridHelper(80, 40, 0x9aa3ad, 0xd0d5da);
+    this.scene.add(grid);
+    this.machines = runs.map((run, i) => new Machine(urdf, panel, i * 16, run.refPose !== null));
+    for (const m of this.machines) this.scene.add(m.group);
+    this.camera = new THREE.PerspectiveCamera(40, 1, 0.1, 500);
+    this.camera.position.set(22, 16, 26 + 8 * (runs.length - 1));
+    this.controls = new OrbitControls(this.camera, this.renderer.domElement);
+    this.controls.target.set(5, 5, 8 * (runs.length - 1));
+    this.controls.update();
+    this.controls.addEventListener('change', () => this.render());
+    new ResizeObserver(() => this.resize()).observe(container);
+    this.resize();
+  }
+
+  resize() {
+    const w = this.container.clientWidth || 800;
+    const h = this.container.clientHeight || 450;
+    this.renderer.setSize(w, h, false);
+    this.camera.aspect = w / h;
+    this.camera.updateProjectionMatrix();
+    this.render();
+  }
+
+  render() {
+    this.renderer.render(this.scene, this.camera);
+  }
+
+  /**
+   * Pixel statistics of the canvas inside the machine's projected bounding
+   * box: how many pixels differ from the background, and the spread of
+   * their brightness (a blank or uniform canvas has neither).
+   */
+  pixelStatistics(machine = 0) {
+    this.render();
+    const box = new THREE.Box3().setFromObject(this.machines[machine].robot);
+    const canvas = this.renderer.domElement;
+    let x0 = Infinity;
+    let y0 = Infinity;
+    let x1 = -Infinity;
+    let y1 = -Infinity;
+    for (let i = 0; i < 8; ++i) {
+      const p = new THREE.Vector3(
+        i & 1 ? box.max.x : box.min.x,
+        i & 2 ? box.max.y : box.min.y,
+        i & 4 ? box.max.z : box.min.z,
+      ).project(this.camera);
+      const x = ((p.x + 1) / 2) * canvas.width;
+      const y = ((1 - p.y) / 2) * canvas.height;
+      x0 = Math.min(x0, x);
+      x1 = Math.max(x1, x);
+      y0 = Math.min(y0, y);
+      y1 = Math.max(y1, y);
+    }
+    x0 = Math.max(0, Math.floor(x0));
+    y0 = Math.max(0, Math.floor(y0));
+    x1 = Math.min(canvas.width, Math.ceil(x1));
+    y1 = Math.min(canvas.height, Math.ceil(y1));
+    const gl = this.renderer.getContext();
+    const w = x1 - x0;
+    const h = y1 - y0;
+    const pixels = new Uint8Array(Math.max(0, w * h * 4));
+    // WebGL rows start at the bottom.
+    gl.readPixels(x0, canvas.height - y1, w, h, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
+    const background = [0xf4, 0xf6, 0xf8];
+    let drawn = 0;
+    let sum = 0;
+    let sum2 = 0;
+    for (let i = 0; i < pixels.length; i += 4) {
+      const d = Math.abs(pixels[i] - background[0]) + Math.abs(pixels[i + 1] - background[1]) +
+                Math.abs(pixels[i + 2] - background[2]);
+      const luma = 0.299 * pixels[i] + 0.587 * pixels[i + 1] + 0.114 * pixels[i + 2];
+      if (d > 30) ++drawn;
+      sum += luma;
+      sum2 += luma * luma;
+    }
+    const n = pixels.length / 4;
+    const mean = n ? sum / n : 0;
+    return {
+      box: [x0, y0, x1, y1],
+      pixels: n,
+      drawn_fraction: n ? drawn / n : 0,
+      luma_std: n ? Math.sqrt(Math.max(0, sum2 / n - mean * mean)) : 0,
+    };
+  }
+}
