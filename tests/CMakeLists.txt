@@ -144,3 +144,14 @@ telecosim_add_test(identification_test
   LINK_LIBRARIES telecosim::commissioning
   FMUS telehandler_twin joint_controller reference)
 target_compile_definitions(identification_test PRIVATE TELECOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+telecosim_add_test(viewer_test
+  SOURCES web/viewer_test.cpp
+  LINK_LIBRARIES telecosim::view telecosim::master telecosim::plant yaml-cpp
+  FMUS telehandler_twin joint_controller reference first_order_lag)
+target_compile_definitions(viewer_test PRIVATE
+  TELECOSIM_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+  TELECOSIM_TELEHANDLER_URDF="${PROJECT_SOURCE_DIR}/plant/resources/telehandler.urdf"
+  TELECOSIM_TELEHANDLER_PARAMETERS="${PROJECT_SOURCE_DIR}/plant/resources/telehandler.yaml"
+  TELECOSIM_NODE="${TELECOSIM_NODE}"
+  TELECOSIM_CHECK_PAGE="${PROJECT_SOURCE_DIR}/web/test/check_page.mjs")
