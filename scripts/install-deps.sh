@@ -24,8 +24,8 @@ packages=(
   libeigen3-dev libsimbody-dev liburdfdom-dev liburdfdom-headers-dev libtinyxml-dev
   # examples: figures; hardware tests: an independent socketcand client
   python3-matplotlib python3-can
-  # viewer tests: a real browser (puppeteer-core drives it)
-  chromium
+  # viewer: the live view's HTTP server; its tests: a real browser (puppeteer-core drives it)
+  libcpp-httplib-dev chromium
 )
 # The viewer is bundled with node (web/); a node already installed (with its
 # own npm) is used as it is, else Debian's.

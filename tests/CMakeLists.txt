@@ -147,11 +147,12 @@ target_compile_definitions(identification_test PRIVATE TELECOSIM_SOURCE_DIR="${P
 
 telecosim_add_test(viewer_test
   SOURCES web/viewer_test.cpp
-  LINK_LIBRARIES telecosim::view telecosim::master telecosim::plant yaml-cpp
+  LINK_LIBRARIES telecosim::view telecosim::master telecosim::plant yaml-cpp PkgConfig::HTTPLIB
   FMUS telehandler_twin joint_controller reference first_order_lag)
+add_dependencies(viewer_test telecosim)
 target_compile_definitions(viewer_test PRIVATE
   TELECOSIM_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
   TELECOSIM_TELEHANDLER_URDF="${PROJECT_SOURCE_DIR}/plant/resources/telehandler.urdf"
   TELECOSIM_TELEHANDLER_PARAMETERS="${PROJECT_SOURCE_DIR}/plant/resources/telehandler.yaml"
-  TELECOSIM_NODE="${TELECOSIM_NODE}"
+  TELECOSIM_NODE="${TELECOSIM_NODE}" TELECOSIM_EXECUTABLE="$<TARGET_FILE:telecosim>"
   TELECOSIM_CHECK_PAGE="${PROJECT_SOURCE_DIR}/web/test/check_page.mjs")

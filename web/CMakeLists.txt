@@ -18,14 +18,18 @@ add_custom_command(
   VERBATIM)
 add_custom_target(telecosim_view_bundle DEPENDS ${TELECOSIM_VIEW_BUNDLE})
 
-add_library(telecosim_view STATIC cpp/page.cpp cpp/bundle.cpp)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
+
+add_library(telecosim_view STATIC cpp/page.cpp cpp/bundle.cpp cpp/live_server.cpp)
 add_library(telecosim::view ALIAS telecosim_view)
 add_dependencies(telecosim_view telecosim_view_bundle)
 set_source_files_properties(cpp/bundle.cpp PROPERTIES OBJECT_DEPENDS ${TELECOSIM_VIEW_BUNDLE})
 target_compile_definitions(telecosim_view PRIVATE TELECOSIM_VIEW_BUNDLE="${TELECOSIM_VIEW_BUNDLE}")
 target_include_directories(telecosim_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(telecosim_view PUBLIC telecosim::master PRIVATE telecosim::plant
-                                                                      telecosim::axis_contract)
+target_link_libraries(telecosim_view PUBLIC telecosim::master
+                                     PRIVATE telecosim::plant telecosim::axis_contract
+                                             PkgConfig::HTTPLIB)
 telecosim_warnings(telecosim_view)
 
 # `telecosim view` and `run --live` (the CLI is defined in master/).

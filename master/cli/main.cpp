@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include <atomic>
+#include <charconv>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -26,6 +27,7 @@
 #include "telecosim/master/single_fmu.hpp"
 #include "telecosim/master/ssp.hpp"
 #include "telecosim/master/system.hpp"
+#include "telecosim/view/live_server.hpp"
 #include "telecosim/view/page.hpp"
 #include "tune_command.hpp"
 
@@ -150,9 +152,23 @@ void write_metrics_csv(const fs::path& file,
   }
 }
 
+/// `--live [ADDR:]PORT`: loopback unless an address is given.
+std::pair<std::string, int> live_address(const std::string& text) {
+  const auto colon = text.rfind(':');
+  const std::string host = colon == std::string::npos ? "127.0.0.1" : text.substr(0, colon);
+  const std::string port = colon == std::string::npos ? text : text.substr(colon + 1);
+  int p = -1;
+  const auto r = std::from_chars(port.data(), port.data() + port.size(), p);
+  if (r.ec != std::errc{} || r.ptr != port.data() + port.size() || p < 0 || p > 65535 ||
+      host.empty()) {
+    throw std::invalid_argument("--live '" + text + "': expected [ADDR:]PORT, PORT 0..65535");
+  }
+  return {host, p};
+}
+
 int run_config(const std::string& path, const std::vector<std::string>& sets,
                std::optional<double> stop_time, const std::string& output,
-               std::optional<double> real_time, bool validate_only) {
+               std::optional<double> real_time, bool validate_only, const std::string& live = "") {
   // Before anything is unpacked: a signal while the FMUs load still leaves
   // through the destructors that remove them.
   stop_on_signals();
@@ -177,6 +193,24 @@ int run_config(const std::string& path, const std::vector<std::string>& sets,
   RunOptions options;
   options.real_time_factor = real_time;
   options.stop = &g_stop;
+  // The live view: served from its own threads; the run only hands it rows.
+  std::unique_ptr<telecosim::view::LiveServer> viewer;
+  RunOptions::RowObserver observer;
+  if (!live.empty()) {
+    const auto [host, port] = live_address(live);
+    viewer = std::make_unique<telecosim::view::LiveServer>(
+        host, port,
+        telecosim::view::machine_from_twin(TELECOSIM_PLANT_RESOURCES "/telehandler.urdf",
+                                           TELECOSIM_PLANT_RESOURCES "/telehandler.yaml"),
+        config.file.filename().string());
+    observer.columns = [&](const std::vector<std::string>& names,
+                           const std::vector<std::string>& units) { viewer->begin(names, units); };
+    observer.row = [&](double t, std::span<const double> values, long misses) {
+      viewer->row(t, values, misses);
+    };
+    options.observer = &observer;
+    std::fprintf(stderr, "live view on http://%s:%d/\n", host.c_str(), viewer->port());
+  }
   // Said once the FMUs are initialised: a caller waiting to interrupt the
   // run (or to watch it) knows from this line that it steps.
   options.after_initialisation = [&](System&) {
@@ -198,6 +232,11 @@ int run_config(const std::string& path, const std::vector<std::string>& sets,
       report.steps ? 1e6 * stepping_s / static_cast<double>(report.steps) : 0.0, report.rows,
       config.record.file.c_str());
   if (real_time) std::printf("deadline misses: %ld\n", report.deadline_misses);
+  if (viewer) {
+    // Whoever watches gets the rest of the rows and how the run ended.
+    viewer->finish(report.ok, report.error);
+    viewer->drain(5.0);
+  }
   if (!report.ok) {
     std::fprintf(stderr, "error: %s\n", report.error.c_str());
     return 1;
@@ -300,6 +339,9 @@ int main(int argc, char** argv) {
                    "pace steps to wall-clock time divided by FACTOR; count deadline misses")
       ->expected(0, 1)
       ->default_str("1");
+  std::string live;
+  run_cmd->add_option("--live", live,
+                      "serve a live view of the run at [ADDR:]PORT (loopback; 0: any free port)");
 
   std::string validate_path;
   auto* validate_cmd =
@@ -521,7 +563,7 @@ int main(int argc, char** argv) {
   try {
     if (*run_cmd) {
       if (run_cmd->count("--real-time") && !real_time) real_time = 1.0;
-      return run_config(config_path, sets, stop_time, output, real_time, false);
+      return run_config(config_path, sets, stop_time, output, real_time, false, live);
     }
     if (*validate_cmd) return run_config(validate_path, {}, {}, "", {}, true);
     if (*export_cmd) {

@@ -147,7 +147,7 @@ class Runner {
 
   void build_recording() {
     const Config& c = system_.config();
-    if (c.record.file.empty() && options_.table == nullptr) return;
+    if (c.record.file.empty() && options_.table == nullptr && options_.observer == nullptr) return;
     std::vector<CsvRecorder::Column> columns;
     std::map<std::pair<std::size_t, VariableType>, std::size_t> group;
     for (const VariableRef& r : system_.recorded()) {
@@ -171,6 +171,14 @@ class Runner {
       t->columns.resize(t->names.size());
       const auto rows = static_cast<std::size_t>(steps_ / c.record.decimation + 1);
       for (std::vector<double>& column : t->columns) column.reserve(rows);
+    }
+    if (options_.observer != nullptr && options_.observer->columns) {
+      std::vector<std::string> names{"time"}, units{"s"};
+      for (const CsvRecorder::Column& column : columns) {
+        names.push_back(column.name);
+        units.push_back(column.unit);
+      }
+      options_.observer->columns(names, units);
     }
   }
 
@@ -279,7 +287,7 @@ class Runner {
   }
 
   void record(SimDuration t) {
-    if (!recorder_ && options_.table == nullptr) return;
+    if (!recorder_ && options_.table == nullptr && options_.observer == nullptr) return;
     for (RecordGroup& g : groups_) {
       const Instance& i = *system_.components()[g.component].instance;
       if (g.type == VariableType::kReal) {
@@ -301,6 +309,9 @@ class Runner {
     if (CsvTable* table = options_.table) {
       table->columns[0].push_back(to_seconds(t));
       for (std::size_t k = 0; k < row_.size(); ++k) table->columns[k + 1].push_back(row_[k]);
+    }
+    if (options_.observer != nullptr && options_.observer->row) {
+      options_.observer->row(to_seconds(t), row_, report_.deadline_misses);
     }
   }
 

@@ -10,13 +10,24 @@
 
 #include <cstdio>
 #include <fstream>
+#include <future>
 #include <sstream>
+#include <thread>
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 #include "../master/master_test_util.hpp"
 #include "telecosim/master/csv_table.hpp"
 #include "telecosim/master/execution.hpp"
 #include "telecosim/plant/robot_description.hpp"
+#include "telecosim/view/live_server.hpp"
 #include "telecosim/view/page.hpp"
+// After Eigen (robot_description.hpp): httplib brings <resolv.h>, whose
+// macro _res breaks Eigen's headers.
+#include <httplib.h>
 
 namespace telecosim::view {
 namespace {
@@ -221,6 +232,179 @@ TEST(ViewBrowser, AxisColumnsAloneDriveTheScene) {
   EXPECT_EQ(j["base_to_cylinder_joint"].as<double>(), t.column("plant.q.slew")[600]);
   EXPECT_DOUBLE_EQ(j["arm_link2_to_arm3_joint"].as<double>(),
                    t.column("plant.q.extension")[600] / 3);
+}
+
+/// `telecosim run ... --live 0` as a child: its output line by line.
+class LiveRun {
+ public:
+  explicit LiveRun(const std::string& arguments) {
+    pipe_ =
+        ::popen((std::string(TELECOSIM_EXECUTABLE) + " run " + arguments + " 2>&1").c_str(), "r");
+  }
+  ~LiveRun() {
+    if (pipe_) (void)::pclose(pipe_);
+  }
+  /// Reads lines up to the address the run prints once it listens: the
+  /// readiness signal (nothing is waited for by time).
+  int port() {
+    char line[512];
+    while (std::fgets(line, sizeof line, pipe_)) {
+      output_ += line;
+      int port = 0;
+      if (std::sscanf(line, "live view on http://127.0.0.1:%d/", &port) == 1) return port;
+    }
+    return -1;
+  }
+  /// The rest of the output and the exit status.
+  int wait() {
+    char buf[4096];
+    std::size_t n = 0;
+    while ((n = std::fread(buf, 1, sizeof buf, pipe_)) > 0) output_.append(buf, n);
+    const int status = ::pclose(pipe_);
+    pipe_ = nullptr;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+  [[nodiscard]] const std::string& output() const { return output_; }
+
+ private:
+  FILE* pipe_ = nullptr;
+  std::string output_;
+};
+
+/// The Server-Sent Events of a stream, as (event, data) pairs.
+std::vector<std::pair<std::string, std::string>> sse_events(const std::string& stream) {
+  std::vector<std::pair<std::string, std::string>> events;
+  std::string event, data;
+  std::istringstream in(stream);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty()) {
+      if (!event.empty()) events.emplace_back(event, data);
+      event.clear();
+      data.clear();
+    } else if (line.rfind("event: ", 0) == 0) {
+      event = line.substr(7);
+    } else if (line.rfind("data: ", 0) == 0) {
+      data += line.substr(6);
+    }
+  }
+  return events;
+}
+
+std::string file_text(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(ViewLive, AViewerGetsEveryRowInOrderAndTheRunIsTheSameWithout) {
+  TempDir dir;
+  const std::string config = (fs::path(TELECOSIM_EXAMPLES_DIR) / "step_response.yaml").string();
+  // Paced at 4x real time (3 s): the viewer watches while the run goes.
+  LiveRun run(config + " --live 0 --real-time 4 --output " + (dir.path() / "live.csv").string());
+  const int port = run.port();
+  ASSERT_GT(port, 0) << run.output();
+  httplib::Client client("127.0.0.1", port);
+  client.set_read_timeout(60, 0);
+  const auto home = client.Get("/");
+  ASSERT_TRUE(home) << httplib::to_string(home.error());
+  EXPECT_EQ(home->status, 200);
+  EXPECT_THAT(home->body, HasSubstr("\"live\":true"));
+  std::string stream;
+  const auto events = client.Get("/events", [&](const char* data, std::size_t n) {
+    stream.append(data, n);
+    return true;
+  });
+  ASSERT_TRUE(events) << httplib::to_string(events.error());
+  ASSERT_EQ(run.wait(), 0) << run.output();
+
+  // Every row the run wrote reached the viewer once, in order, with the
+  // file's values (both print doubles round-trip).
+  const master::CsvTable file = master::read_csv(dir.path() / "live.csv");
+  std::vector<std::vector<double>> rows;
+  std::string last_state;
+  for (const auto& [event, data] : sse_events(stream)) {
+    if (event == "rows") {
+      for (const YAML::Node& r : YAML::Load(data)) rows.push_back(r.as<std::vector<double>>());
+    } else if (event == "status") {
+      last_state = YAML::Load(data)["state"].as<std::string>();
+      EXPECT_EQ(YAML::Load(data)["dropped"].as<int>(), 0);
+    }
+  }
+  EXPECT_EQ(last_state, "finished");
+  ASSERT_EQ(rows.size(), file.rows());
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    ASSERT_EQ(rows[r].size(), file.names.size());
+    for (std::size_t c = 0; c < rows[r].size(); ++c) {
+      ASSERT_EQ(rows[r][c], file.columns[c][r]) << "row " << r << " " << file.names[c];
+    }
+  }
+  // The same run without a viewer writes the same file, byte for byte.
+  LiveRun alone(config + " --output " + (dir.path() / "alone.csv").string());
+  ASSERT_EQ(alone.wait(), 0) << alone.output();
+  EXPECT_EQ(file_text(dir.path() / "alone.csv"), file_text(dir.path() / "live.csv"));
+}
+
+TEST(ViewLive, AViewerThatStopsReadingCostsItsRowsNotTheRun) {
+  TempDir dir;
+  const std::string config = (fs::path(TELECOSIM_EXAMPLES_DIR) / "step_response.yaml").string();
+  LiveRun run(config + " --live 0 --output " + (dir.path() / "live.csv").string());
+  const int port = run.port();
+  ASSERT_GT(port, 0) << run.output();
+  // A client that asks for the stream and never reads a byte of it: a
+  // stuck browser tab.
+  const int stuck = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_port = htons(static_cast<std::uint16_t>(port));
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ASSERT_EQ(::connect(stuck, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
+  const std::string request = "GET /events HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n";
+  ASSERT_EQ(::send(stuck, request.data(), request.size(), 0), static_cast<ssize_t>(request.size()));
+  ASSERT_EQ(run.wait(), 0) << run.output();
+  ::close(stuck);
+  LiveRun alone(config + " --output " + (dir.path() / "alone.csv").string());
+  ASSERT_EQ(alone.wait(), 0) << alone.output();
+  EXPECT_EQ(file_text(dir.path() / "alone.csv"), file_text(dir.path() / "live.csv"));
+}
+
+TEST(ViewLive, AClientThatFallsBehindSkipsAheadAndSaysHowManyRowsItMissed) {
+  LiveServer server("127.0.0.1", 0, machine(), "burst", /*max_lag_rows=*/1000);
+  server.begin({"time", "plant.q.slew"}, {"s", "rad"});
+  std::promise<void> streaming;
+  std::string stream;
+  std::thread viewer([&] {
+    httplib::Client client("127.0.0.1", server.port());
+    client.set_read_timeout(60, 0);
+    bool first = true;
+    (void)client.Get("/events", [&](const char* data, std::size_t n) {
+      stream.append(data, n);
+      if (first) streaming.set_value();
+      first = false;
+      return true;
+    });
+  });
+  const double q = 0.25;
+  server.row(0.0, std::span(&q, 1), 0);
+  streaming.get_future().wait();  // the stream is open: the first row arrived
+  // 100 000 rows at once: far more than the client takes in one 50 ms turn.
+  for (int k = 1; k < 100000; ++k) server.row(0.01 * k, std::span(&q, 1), 0);
+  server.finish(true, "");
+  viewer.join();
+  std::vector<double> times;
+  long dropped = -1;
+  for (const auto& [event, data] : sse_events(stream)) {
+    if (event == "rows") {
+      for (const YAML::Node& r : YAML::Load(data)) times.push_back(r[0].as<double>());
+    } else if (event == "status") {
+      dropped = YAML::Load(data)["dropped"].as<long>();
+    }
+  }
+  for (std::size_t k = 1; k < times.size(); ++k) ASSERT_GT(times[k], times[k - 1]) << k;
+  EXPECT_GT(dropped, 0);
+  EXPECT_EQ(static_cast<long>(times.size()) + dropped, 100000);
+  EXPECT_EQ(times.back(), 0.01 * 99999);  // it caught up with the end
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,17 @@ struct RunOptions {
   /// go to this table, column "time" first, as read_csv would return the
   /// file; with record.file empty, only here (trials that need no file).
   CsvTable* table = nullptr;
+  /// Watches the results as they are recorded (a live view): `columns`
+  /// once before the first row (names and units, "time" first), then
+  /// `row` for every results row with the deadline misses so far. Called on
+  /// the run's thread: they must return at once, never wait for anything.
+  struct RowObserver {
+    std::function<void(const std::vector<std::string>& names,
+                       const std::vector<std::string>& units)>
+        columns;
+    std::function<void(double time_s, std::span<const double> values, long deadline_misses)> row;
+  };
+  const RowObserver* observer = nullptr;
   /// Called once after fmi2ExitInitializationMode (e.g. to read the values
   /// the FMUs settled on); an exception ends the run like an FMU error.
   std::function<void(System&)> after_initialisation;
