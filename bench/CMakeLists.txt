@@ -58,3 +58,12 @@ target_compile_definitions(identify_bench PRIVATE TELECOSIM_SOURCE_DIR="${PROJEC
 add_executable(socketcand_lockstep_bench socketcand_lockstep_bench.cpp)
 target_link_libraries(socketcand_lockstep_bench PRIVATE telecosim::hardware)
 telecosim_warnings(socketcand_lockstep_bench)
+
+add_executable(view_bench view_bench.cpp)
+target_link_libraries(view_bench PRIVATE telecosim::view telecosim::master PkgConfig::HTTPLIB)
+telecosim_warnings(view_bench)
+add_dependencies(view_bench telehandler_twin_fmu joint_controller_fmu reference_fmu)
+target_compile_definitions(view_bench PRIVATE
+  TELECOSIM_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+  TELECOSIM_TELEHANDLER_URDF="${PROJECT_SOURCE_DIR}/plant/resources/telehandler.urdf"
+  TELECOSIM_TELEHANDLER_PARAMETERS="${PROJECT_SOURCE_DIR}/plant/resources/telehandler.yaml")

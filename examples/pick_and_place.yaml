@@ -30,7 +30,7 @@ events:
 record:
   file: ../results/pick_and_place.csv
   decimation: 10
-  variables: [ref.ref.*, plant.q.*, ctrl.cmd.*, plant.payload_mass_kg]
+  variables: [ref.ref.*, plant.q.*, plant.joint.*, ctrl.cmd.*, plant.payload_mass_kg]
 metrics:
   - {name: slew, reference: ref.ref.slew, measured: plant.q.slew}
   - {name: luff, reference: ref.ref.luff, measured: plant.q.luff}

@@ -33,11 +33,32 @@ function ghostOf(robot) {
   return robot;
 }
 
+/** A text label that always faces the camera. */
+function label(text) {
+  const canvas = document.createElement('canvas');
+  canvas.width = 512;
+  canvas.height = 64;
+  const g = canvas.getContext('2d');
+  g.font = '600 34px system-ui, sans-serif';
+  g.fillStyle = '#1d2329';
+  g.textAlign = 'center';
+  g.textBaseline = 'middle';
+  g.fillText(text, 256, 32);
+  const sprite = new THREE.Sprite(new THREE.SpriteMaterial({ map: new THREE.CanvasTexture(canvas) }));
+  sprite.scale.set(8, 1, 1);
+  return sprite;
+}
+
 /** One run's machine: robot, optional ghost, cable and panel. */
 class Machine {
-  constructor(urdf, panel, offsetY, withGhost) {
+  constructor(urdf, panel, offsetY, withGhost, name) {
     this.group = new THREE.Group();
     this.group.position.set(0, 0, offsetY);  // side by side across the scene
+    if (name) {
+      const tag = label(name);
+      tag.position.set(0, 6, 0);  // above the turret
+      this.group.add(tag);
+    }
     this.robot = parseRobot(urdf);
     this.robot.rotation.x = -Math.PI / 2;     // z-up URDF in a y-up scene
     this.group.add(this.robot);
@@ -137,12 +158,17 @@ export class Scene {
     this.scene.add(sun);
     const grid = new THREE.GridHelper(80, 40, 0x9aa3ad, 0xd0d5da);
     this.scene.add(grid);
-    this.machines = runs.map((run, i) => new Machine(urdf, panel, i * 16, run.refPose !== null));
+    // Two or more runs stand side by side, each labelled with its run.
+    this.machines = runs.map(
+      (run, i) => new Machine(urdf, panel, -i * 16, run.refPose !== null, runs.length > 1 ? run.name : ''),
+    );
     for (const m of this.machines) this.scene.add(m.group);
     this.camera = new THREE.PerspectiveCamera(40, 1, 0.1, 500);
-    this.camera.position.set(22, 16, 26 + 8 * (runs.length - 1));
+    // Framing the whole reach (20 m out, 22 m up) of every machine shown.
+    const middle = -8 * (runs.length - 1);
+    this.camera.position.set(26, 19, 30 + middle);
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
-    this.controls.target.set(5, 5, 8 * (runs.length - 1));
+    this.controls.target.set(4, 8, middle);
     this.controls.update();
     this.controls.addEventListener('change', () => this.render());
     new ResizeObserver(() => this.resize()).observe(container);
