@@ -87,6 +87,42 @@ YAML::Node browse(const fs::path& page, const std::vector<double>& times, const 
   return YAML::Load(out);  // JSON is YAML
 }
 
+/// `telecosim ARGUMENTS` as a child: its output line by line.
+class Cli {
+ public:
+  explicit Cli(const std::string& arguments) {
+    pipe_ = ::popen((std::string(TELECOSIM_EXECUTABLE) + " " + arguments + " 2>&1").c_str(), "r");
+  }
+  ~Cli() {
+    if (pipe_) (void)::pclose(pipe_);
+  }
+  /// Reads lines up to the address the run prints once it listens: the
+  /// readiness signal (nothing is waited for by time).
+  int port() {
+    char line[512];
+    while (std::fgets(line, sizeof line, pipe_)) {
+      output_ += line;
+      int port = 0;
+      if (std::sscanf(line, "live view on http://127.0.0.1:%d/", &port) == 1) return port;
+    }
+    return -1;
+  }
+  /// The rest of the output and the exit status.
+  int wait() {
+    char buf[4096];
+    std::size_t n = 0;
+    while ((n = std::fread(buf, 1, sizeof buf, pipe_)) > 0) output_.append(buf, n);
+    const int status = ::pclose(pipe_);
+    pipe_ = nullptr;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+  [[nodiscard]] const std::string& output() const { return output_; }
+
+ private:
+  FILE* pipe_ = nullptr;
+  std::string output_;
+};
+
 TEST(ViewLayout, AxisColumnsStandInForTheJointsTheTelescopeSharingTheExtension) {
   const RunLayout l = layout(table({"time", "plant.q.slew", "plant.q.extension", "ref.ref.slew",
                                     "ctrl.cmd.slew", "ctrl.saturated.slew"}),
@@ -152,6 +188,16 @@ TEST(ViewLayout, ARunWithNeitherJointNorAxisColumnsSaysWhatIsMissing) {
     EXPECT_THAT(e.what(), HasSubstr("t.csv: no joint columns"));
     EXPECT_THAT(e.what(), HasSubstr("record plant.joint.* or plant.q.*"));
   }
+}
+
+TEST(ViewCommand, NamesTheFileAndLineOfACorruptRowAndWritesNoPage) {
+  TempDir dir;
+  const fs::path csv = dir.write("bad.csv", "time [s],plant.q.slew [rad]\n0,0.1\n0.01,abc\n");
+  Cli view_run("view " + csv.string() + " -o " + (dir.path() / "bad.html").string());
+  EXPECT_EQ(view_run.wait(), 1);
+  EXPECT_THAT(view_run.output(),
+              HasSubstr("bad.csv:3: column 'plant.q.slew': 'abc' is not a number"));
+  EXPECT_FALSE(fs::exists(dir.path() / "bad.html"));
 }
 
 TEST(ViewPage, IsOnePageWithTheBundleAndNoScriptEndInsideIt) {
@@ -234,43 +280,6 @@ TEST(ViewBrowser, AxisColumnsAloneDriveTheScene) {
                    t.column("plant.q.extension")[600] / 3);
 }
 
-/// `telecosim run ... --live 0` as a child: its output line by line.
-class LiveRun {
- public:
-  explicit LiveRun(const std::string& arguments) {
-    pipe_ =
-        ::popen((std::string(TELECOSIM_EXECUTABLE) + " run " + arguments + " 2>&1").c_str(), "r");
-  }
-  ~LiveRun() {
-    if (pipe_) (void)::pclose(pipe_);
-  }
-  /// Reads lines up to the address the run prints once it listens: the
-  /// readiness signal (nothing is waited for by time).
-  int port() {
-    char line[512];
-    while (std::fgets(line, sizeof line, pipe_)) {
-      output_ += line;
-      int port = 0;
-      if (std::sscanf(line, "live view on http://127.0.0.1:%d/", &port) == 1) return port;
-    }
-    return -1;
-  }
-  /// The rest of the output and the exit status.
-  int wait() {
-    char buf[4096];
-    std::size_t n = 0;
-    while ((n = std::fread(buf, 1, sizeof buf, pipe_)) > 0) output_.append(buf, n);
-    const int status = ::pclose(pipe_);
-    pipe_ = nullptr;
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
-  [[nodiscard]] const std::string& output() const { return output_; }
-
- private:
-  FILE* pipe_ = nullptr;
-  std::string output_;
-};
-
 /// The Server-Sent Events of a stream, as (event, data) pairs.
 std::vector<std::pair<std::string, std::string>> sse_events(const std::string& stream) {
   std::vector<std::pair<std::string, std::string>> events;
@@ -302,7 +311,8 @@ TEST(ViewLive, AViewerGetsEveryRowInOrderAndTheRunIsTheSameWithout) {
   TempDir dir;
   const std::string config = (fs::path(TELECOSIM_EXAMPLES_DIR) / "step_response.yaml").string();
   // Paced at 4x real time (3 s): the viewer watches while the run goes.
-  LiveRun run(config + " --live 0 --real-time 4 --output " + (dir.path() / "live.csv").string());
+  Cli run("run " + config + " --live 0 --real-time 4 --output " +
+          (dir.path() / "live.csv").string());
   const int port = run.port();
   ASSERT_GT(port, 0) << run.output();
   httplib::Client client("127.0.0.1", port);
@@ -341,7 +351,7 @@ TEST(ViewLive, AViewerGetsEveryRowInOrderAndTheRunIsTheSameWithout) {
     }
   }
   // The same run without a viewer writes the same file, byte for byte.
-  LiveRun alone(config + " --output " + (dir.path() / "alone.csv").string());
+  Cli alone("run " + config + " --output " + (dir.path() / "alone.csv").string());
   ASSERT_EQ(alone.wait(), 0) << alone.output();
   EXPECT_EQ(file_text(dir.path() / "alone.csv"), file_text(dir.path() / "live.csv"));
 }
@@ -349,7 +359,7 @@ TEST(ViewLive, AViewerGetsEveryRowInOrderAndTheRunIsTheSameWithout) {
 TEST(ViewLive, AViewerThatStopsReadingCostsItsRowsNotTheRun) {
   TempDir dir;
   const std::string config = (fs::path(TELECOSIM_EXAMPLES_DIR) / "step_response.yaml").string();
-  LiveRun run(config + " --live 0 --output " + (dir.path() / "live.csv").string());
+  Cli run("run " + config + " --live 0 --output " + (dir.path() / "live.csv").string());
   const int port = run.port();
   ASSERT_GT(port, 0) << run.output();
   // A client that asks for the stream and never reads a byte of it: a
@@ -364,7 +374,7 @@ TEST(ViewLive, AViewerThatStopsReadingCostsItsRowsNotTheRun) {
   ASSERT_EQ(::send(stuck, request.data(), request.size(), 0), static_cast<ssize_t>(request.size()));
   ASSERT_EQ(run.wait(), 0) << run.output();
   ::close(stuck);
-  LiveRun alone(config + " --output " + (dir.path() / "alone.csv").string());
+  Cli alone("run " + config + " --output " + (dir.path() / "alone.csv").string());
   ASSERT_EQ(alone.wait(), 0) << alone.output();
   EXPECT_EQ(file_text(dir.path() / "alone.csv"), file_text(dir.path() / "live.csv"));
 }
