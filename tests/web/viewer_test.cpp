@@ -256,12 +256,15 @@ TEST(ViewBrowser, TheSceneShowsTheRunsJointsAndTheTipWhereKinematicsPutsIt) {
   EXPECT_GT(std::abs(report["states"][4]["tip"][1].as<double>() -
                      report["states"][0]["tip"][1].as<double>()),
             1.0);
-  // Drawn, not blank: inside the machine's projected bounding box a good
-  // share of pixels differ from the background, with a spread of shades
-  // (a blank or one-colour canvas has neither).
+  // Drawn, not blank: in the screenshot, inside the machine's projected
+  // bounding box, a good share of pixels differ from the background, some
+  // are coloured (the machine's paint: the background and the grid are
+  // grey) and their brightness is spread (a blank or one-colour picture
+  // has none of these).
   const YAML::Node px = report["pixels"];
   EXPECT_GT(px["pixels"].as<double>(), 10000);
   EXPECT_GT(px["drawn_fraction"].as<double>(), 0.05) << px;
+  EXPECT_GT(px["coloured_fraction"].as<double>(), 0.02) << px;
   EXPECT_GT(px["luma_std"].as<double>(), 5.0) << px;
   EXPECT_GT(fs::file_size(dir.path() / "step.png"), 10000u);
 }

@@ -255,6 +255,6 @@ window.telecosim = {
   viewer,
   seek: (t) => viewer.seek(t),
   state: (machine) => viewer.state(machine),
-  pixelStatistics: (machine) => viewer.scene.pixelStatistics(machine),
+  machineBox: (machine) => viewer.scene.machineBox(machine),
   ready: true,
 };

@@ -147,7 +147,7 @@ class Machine {
 export class Scene {
   constructor(container, urdf, panel, runs) {
     this.container = container;
-    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    this.renderer = new THREE.WebGLRenderer({ antialias: true });
     this.renderer.setPixelRatio(window.devicePixelRatio || 1);
     this.renderer.setClearColor(0xf4f6f8);
     container.appendChild(this.renderer.domElement);
@@ -189,14 +189,14 @@ export class Scene {
   }
 
   /**
-   * Pixel statistics of the canvas inside the machine's projected bounding
-   * box: how many pixels differ from the background, and the spread of
-   * their brightness (a blank or uniform canvas has neither).
+   * Where a machine is on the page: its bounding box projected onto the
+   * canvas, in CSS pixels of the viewport ({x0, y0, x1, y1}), clipped to the
+   * canvas. A test looks there in a screenshot.
    */
-  pixelStatistics(machine = 0) {
+  machineBox(machine = 0) {
     this.render();
     const box = new THREE.Box3().setFromObject(this.machines[machine].robot);
-    const canvas = this.renderer.domElement;
+    const rect = this.renderer.domElement.getBoundingClientRect();
     let x0 = Infinity;
     let y0 = Infinity;
     let x1 = -Infinity;
@@ -207,42 +207,18 @@ export class Scene {
         i & 2 ? box.max.y : box.min.y,
         i & 4 ? box.max.z : box.min.z,
       ).project(this.camera);
-      const x = ((p.x + 1) / 2) * canvas.width;
-      const y = ((1 - p.y) / 2) * canvas.height;
+      const x = ((p.x + 1) / 2) * rect.width;
+      const y = ((1 - p.y) / 2) * rect.height;
       x0 = Math.min(x0, x);
       x1 = Math.max(x1, x);
       y0 = Math.min(y0, y);
       y1 = Math.max(y1, y);
     }
-    x0 = Math.max(0, Math.floor(x0));
-    y0 = Math.max(0, Math.floor(y0));
-    x1 = Math.min(canvas.width, Math.ceil(x1));
-    y1 = Math.min(canvas.height, Math.ceil(y1));
-    const gl = this.renderer.getContext();
-    const w = x1 - x0;
-    const h = y1 - y0;
-    const pixels = new Uint8Array(Math.max(0, w * h * 4));
-    // WebGL rows start at the bottom.
-    gl.readPixels(x0, canvas.height - y1, w, h, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
-    const background = [0xf4, 0xf6, 0xf8];
-    let drawn = 0;
-    let sum = 0;
-    let sum2 = 0;
-    for (let i = 0; i < pixels.length; i += 4) {
-      const d = Math.abs(pixels[i] - background[0]) + Math.abs(pixels[i + 1] - background[1]) +
-                Math.abs(pixels[i + 2] - background[2]);
-      const luma = 0.299 * pixels[i] + 0.587 * pixels[i + 1] + 0.114 * pixels[i + 2];
-      if (d > 30) ++drawn;
-      sum += luma;
-      sum2 += luma * luma;
-    }
-    const n = pixels.length / 4;
-    const mean = n ? sum / n : 0;
     return {
-      box: [x0, y0, x1, y1],
-      pixels: n,
-      drawn_fraction: n ? drawn / n : 0,
-      luma_std: n ? Math.sqrt(Math.max(0, sum2 / n - mean * mean)) : 0,
+      x0: rect.left + Math.max(0, Math.floor(x0)),
+      y0: rect.top + Math.max(0, Math.floor(y0)),
+      x1: rect.left + Math.min(rect.width, Math.ceil(x1)),
+      y1: rect.top + Math.min(rect.height, Math.ceil(y1)),
     };
   }
 }
