@@ -64,6 +64,7 @@ class Runner {
 
   RunReport run() {
     const auto wall_start = std::chrono::steady_clock::now();
+    const auto pacing_start = now();
     try {
       initialise();
       record(start_);
@@ -75,7 +76,7 @@ class Runner {
         ++report_.steps;
         report_.end_time_s = to_seconds(t + step_);
         if ((n + 1) % system_.config().record.decimation == 0) record(t + step_);
-        if (options_.real_time_factor) pace(wall_start, t + step_);
+        if (options_.real_time_factor) pace(pacing_start, t + step_);
         if (options_.stop != nullptr && options_.stop->load()) {
           report_.interrupted = true;
           break;
@@ -315,28 +316,39 @@ class Runner {
     }
   }
 
-  void pace(std::chrono::steady_clock::time_point wall_start, SimDuration t) {
+  [[nodiscard]] std::chrono::steady_clock::time_point now() const {
+    return options_.clock != nullptr ? options_.clock->now() : std::chrono::steady_clock::now();
+  }
+
+  void sleep_until(std::chrono::steady_clock::time_point until) const {
+    if (options_.clock != nullptr) {
+      options_.clock->sleep_until(until);
+      return;
+    }
+    const auto ns =
+        std::chrono::duration_cast<std::chrono::nanoseconds>(until.time_since_epoch()).count();
+    const timespec t{static_cast<time_t>(ns / 1'000'000'000),
+                     static_cast<long>(ns % 1'000'000'000)};
+    (void)clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &t, nullptr);  // steady_clock's clock
+  }
+
+  /// Waits until t (simulated, from the start) / factor of wall time has
+  /// passed since `pacing_start`; a step already late counts a deadline miss.
+  void pace(std::chrono::steady_clock::time_point pacing_start, SimDuration t) {
     const auto due =
-        wall_start +
+        pacing_start +
         std::chrono::duration_cast<std::chrono::steady_clock::duration>(
             std::chrono::duration<double>(to_seconds(t - start_) / *options_.real_time_factor));
-    if (std::chrono::steady_clock::now() > due) {
+    if (now() > due) {
       ++report_.deadline_misses;
       return;
     }
     // clock_nanosleep returns early (EINTR) when a signal reaches this
     // thread; in slices of at most 20 ms, a stop set from another thread
     // is seen soon too.
-    while (std::chrono::steady_clock::now() < due) {
+    while (now() < due) {
       if (options_.stop != nullptr && options_.stop->load()) return;
-      const auto slice =
-          std::min(due, std::chrono::steady_clock::now() + std::chrono::milliseconds(20));
-      const auto ns =
-          std::chrono::duration_cast<std::chrono::nanoseconds>(slice.time_since_epoch()).count();
-      const timespec until{static_cast<time_t>(ns / 1'000'000'000),
-                           static_cast<long>(ns % 1'000'000'000)};
-      (void)clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &until,
-                            nullptr);  // steady_clock's clock
+      sleep_until(std::min(due, now() + std::chrono::milliseconds(20)));
     }
   }
 

@@ -104,7 +104,10 @@ TEST(Pid, DerivativeOnMeasurementIgnoresSetPointSteps) {
   s.derivative_on_measurement = false;
   Pid kick({.kp = 0, .ki = 0, .kd = 1}, s);
   (void)kick.update(0.0);
-  EXPECT_GT(kick.update(1.0), 10.0);
+  // Eq. 7 on the error's unit step: (1 - alpha) / h, alpha = tau_f / (tau_f + h).
+  const double alpha = s.derivative_filter_time_constant_s /
+                       (s.derivative_filter_time_constant_s + s.sample_period_s);
+  EXPECT_NEAR(kick.update(1.0), (1 - alpha) / s.sample_period_s, 1e-12);
 }
 
 TEST(Pid, FirstSampleHasNoKickAndNoIntegral) {

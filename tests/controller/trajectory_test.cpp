@@ -102,7 +102,9 @@ TEST(ReferenceSignal, ValuesAndRatesAreAnalytic) {
   const SignalSpec sine{.kind = SignalKind::kSine, .amplitude = 2, .frequency_hz = 0.5};
   EXPECT_NEAR(evaluate(sine, 0.5).position, 2.0, 1e-15);
   EXPECT_NEAR(evaluate(sine, 1.0).velocity, -2 * 3.14159265358979323846, 1e-12);
-  // Chirp: the rate is the derivative of the value (central difference).
+  // Chirp: the rate is the derivative of the value (central difference):
+  // rounding of a phase up to 40 rad over the 2e-6 span (2e-9) and the
+  // truncation w^3 dt^2 / 6 (3e-10) bound the difference.
   const SignalSpec chirp{.kind = SignalKind::kChirp,
                          .amplitude = 1,
                          .duration_s = 10,
@@ -111,7 +113,7 @@ TEST(ReferenceSignal, ValuesAndRatesAreAnalytic) {
   for (double t : {0.5, 3.3, 7.7}) {
     const double d =
         (evaluate(chirp, t + 1e-6).position - evaluate(chirp, t - 1e-6).position) / 2e-6;
-    EXPECT_NEAR(evaluate(chirp, t).velocity, d, 1e-6);
+    EXPECT_NEAR(evaluate(chirp, t).velocity, d, 1e-8);
   }
   EXPECT_EQ(evaluate(chirp, 11).position, 0);
   const SignalSpec no_duration{.kind = SignalKind::kRamp, .duration_s = 0};

@@ -33,8 +33,9 @@ TEST(Importer, SimulatesAPlainCFmuToItsAnalyticSolution) {
     worst = std::max(worst, std::abs(osc.get_real("v") + 2 * std::sin(2 * t)));
   }
   EXPECT_LT(worst, 1e-11);
-  // This FMU sums its steps into its clock, so allow for rounding.
-  EXPECT_NEAR(osc.last_successful_time(), 10.0, 1e-9);
+  // This FMU sums its steps into its clock: 1000 additions of 0.01 below
+  // t = 16 round by at most 1000 ulp(16) / 2 = 1.8e-12.
+  EXPECT_NEAR(osc.last_successful_time(), 10.0, 2e-12);
 }
 
 TEST(Importer, LoadsAnUnpackedDirectoryToo) {

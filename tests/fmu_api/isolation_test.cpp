@@ -98,7 +98,7 @@ TEST(ProcessIsolation, ASimulationMatchesItsAnalyticSolution) {
     worst = std::max(worst, std::abs(osc.get_real("x") - std::cos(3 * (n + 1) * 0.01)));
   }
   EXPECT_LT(worst, 1e-11);
-  EXPECT_NEAR(osc.last_successful_time(), 5.0, 1e-9);
+  EXPECT_NEAR(osc.last_successful_time(), 5.0, 5e-13);  // 500 sums: 500 ulp(8) / 2
 }
 
 TEST(ProcessIsolation, StatesAreSavedRestoredAndSerialisedInTheHost) {

@@ -457,7 +457,9 @@ TEST(DocumentEcu, BringUpAndTheStepScenarioFollowTheDocument) {
     }
     EXPECT_TRUE(last.enable);
   }
-  EXPECT_NEAR(ecu.positions()[0], 64 / 127.0 * 0.10 * 1.0, 2e-5);  // 100 cycles of 10 ms
+  // 100 cycles of 10 ms at drive 64 of 127 on the 0.1 rad/s axis,
+  // integrated exactly and reported to the gateway's 1e-5.
+  EXPECT_NEAR(ecu.positions()[0], 64 / 127.0 * 0.10 * 1.0, 0.5e-5 + 1e-12);
   fmu->terminate();
   fmu.reset();  // fmi2FreeInstance: the FMU leaves the bus
   ecu.wait_closed();

@@ -11,6 +11,11 @@
 namespace telecosim::hardware {
 namespace {
 
+/// How far a basket reading through the CANopen encoder (2 pi / 4096 per
+/// count) may differ from the twin's (telehandler.yaml: 1.5339808e-3 rad
+/// per count) over the +-2048 counts of a turn, plus rounding.
+const double kBasketScaleError = 2048 * std::abs(2 * M_PI / 4096 - 1.5339808e-3) + 1e-12;
+
 std::unique_ptr<plant::Twin> make_twin(double basket = 0.0) {
   return load_twin(TELECOSIM_TELEHANDLER_URDF, TELECOSIM_TELEHANDLER_PARAMETERS,
                    {0.0, 0.3, 2.0, -0.3, basket, 0.0, 1.0});
@@ -79,7 +84,9 @@ TEST(VirtualEcu, LockstepMatchesTheTwinWithinTheProtocolResolution) {
   // exactly (2 pi / 4096 per count is the basket's resolution, and the
   // winch's 1e-3 m is ten counts of 1e-4 m).
   EXPECT_LT(worst_gateway, 0.5e-5 + 1e-12);
-  EXPECT_LT(worst_encoder, 1e-7);  // floating-point rounding of the count scaling
+  // Except for the scale: the twin's parameter file rounds the basket's
+  // 2 pi / 4096 to 1.5339808e-3, 1.2e-11 per count, at most 2048 counts.
+  EXPECT_LT(worst_encoder, kBasketScaleError);
   // It really moved: about 0.4 x 0.08 rad/s x 1 s on the luff.
   EXPECT_GT(std::abs(direct->axis_position(1) - 0.3), 0.02);
 }
@@ -106,7 +113,7 @@ TEST(VirtualEcu, TheBasketReadsWhereItStandsAnywhereInItsRangeAndAcrossTheTurn) 
     for (int n = 0; n < 100; ++n) {
       rig.cycle();
       const double q = rig.ecu.twin().measured_position(4);
-      ASSERT_NEAR(*rig.basket.position(), q, 1e-7) << direction << " " << n;  // as above
+      ASSERT_NEAR(*rig.basket.position(), q, kBasketScaleError) << direction << " " << n;
       lowest = std::min(lowest, q);
       highest = std::max(highest, q);
     }

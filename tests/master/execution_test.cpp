@@ -153,14 +153,51 @@ TEST(Execution, AStopRequestFinishesTheStepAndKeepsEveryRow) {
   EXPECT_EQ(r.table.rows(), 2u);
 }
 
-TEST(Execution, RealTimePacingWaitsForTheClock) {
+/// A clock that moves only when slept on (or pushed): pacing without time.
+struct FakeClock {
+  std::chrono::steady_clock::time_point t{};
+  std::vector<std::chrono::steady_clock::time_point> sleeps;
+  PacingClock clock{[this] { return t; },
+                    [this](std::chrono::steady_clock::time_point until) {
+                      sleeps.push_back(until);
+                      t = until;
+                    }};
+};
+
+TEST(Execution, RealTimePacingSleepsUntilEachStepIsDue) {
   TempDir dir;
+  FakeClock fake;
   RunOptions options;
   options.real_time_factor = 10.0;  // 1 s simulated in 0.1 s of wall time
+  options.clock = &fake.clock;
   const RunResult r = run_config(dir, chain("jacobi"), options);
-  // Pacing only ever waits: a paced run cannot end before its simulated
-  // time / factor, however loaded the machine.
-  EXPECT_GE(r.report.wall_time_s, 0.099);
+  ASSERT_TRUE(r.report.ok) << r.report.error;
+  // Step n (h = 0.01 s) is due (n + 1) h / 10 after the start, in slices of
+  // at most 20 ms: here each wait is one slice, to its due time exactly.
+  ASSERT_EQ(fake.sleeps.size(), static_cast<std::size_t>(r.report.steps));
+  for (std::size_t n = 0; n < fake.sleeps.size(); ++n) {
+    const auto due = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(
+            to_seconds(from_seconds(0.01) * static_cast<std::int64_t>(n + 1)) / 10.0));
+    EXPECT_EQ(fake.sleeps[n].time_since_epoch(), due) << n;
+  }
+  EXPECT_EQ(r.report.deadline_misses, 0);
+}
+
+TEST(Execution, RealTimePacingCountsAStepThatIsAlreadyLate) {
+  TempDir dir;
+  FakeClock fake;
+  // Every reading of the clock is 1 s later than the last: each step is late.
+  PacingClock late{
+      [&] { return fake.t += std::chrono::seconds(1); },
+      [&](std::chrono::steady_clock::time_point until) { fake.sleeps.push_back(until); }};
+  RunOptions options;
+  options.real_time_factor = 10.0;
+  options.clock = &late;
+  const RunResult r = run_config(dir, chain("jacobi"), options);
+  ASSERT_TRUE(r.report.ok) << r.report.error;
+  EXPECT_EQ(r.report.deadline_misses, r.report.steps);
+  EXPECT_TRUE(fake.sleeps.empty());  // late steps do not wait
 }
 
 }  // namespace

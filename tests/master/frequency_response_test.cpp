@@ -33,8 +33,9 @@ TEST(FrequencyResponse, RecoversAFirstOrderSystem) {
     const double a = std::exp(-h / tau);
     const std::complex<double> z_inv = std::polar(1.0, -2 * M_PI * f * h);
     const std::complex<double> H = (1 - a) * z_inv / (1.0 - a * z_inv);
-    EXPECT_NEAR(p.gain_db, 20 * std::log10(std::abs(H)), 1e-9) << f;
-    EXPECT_NEAR(p.phase_deg, std::arg(H) * 180 / M_PI, 1e-9) << f;
+    // Rounding of sums over 20 000 samples: ~1e-12 relative, 1e-11 dB and degrees.
+    EXPECT_NEAR(p.gain_db, 20 * std::log10(std::abs(H)), 1e-11) << f;
+    EXPECT_NEAR(p.phase_deg, std::arg(H) * 180 / M_PI, 1e-11) << f;
     // The continuous 1 / (1 + j w tau) differs by the hold's half-sample lag,
     // w h / 2 (0.36 degrees at 2 Hz): the estimator resolves it.
     const std::complex<double> continuous = 1.0 / std::complex<double>(1, 2 * M_PI * f * tau);

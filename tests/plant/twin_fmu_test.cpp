@@ -1,6 +1,7 @@
 // telehandler_twin.fmu through its C API.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <cstdio>
 
 #include <unistd.h>
 
@@ -48,8 +49,10 @@ TEST(TwinFmu, StartsInStaticEquilibriumAndHoldsWithZeroCommands) {
   const double q0 = twin.get_real("q.luff");
   EXPECT_NEAR(q0, 0.5, 1e-4);  // encoder resolution
   for (int n = 0; n < 200; ++n) ASSERT_EQ(twin.do_step(n * 0.01, 0.01), fmi2OK);
-  EXPECT_NEAR(twin.get_real("q.luff"), q0, 2e-4);
-  EXPECT_NEAR(twin.get_real("joint.cylinder_to_arm1_joint"), 0.5, 1e-4);
+  // Started in static equilibrium, the links stay stuck on their stiction:
+  // not a count of motion, the joint exactly where it was set.
+  EXPECT_EQ(twin.get_real("q.luff"), q0);
+  EXPECT_EQ(twin.get_real("joint.cylinder_to_arm1_joint"), 0.5);
   EXPECT_TRUE(twin.get_boolean(twin.value_reference("ready", fmi2::VariableType::kBoolean)));
 }
 
@@ -59,9 +62,18 @@ TEST(TwinFmu, ACommandMovesTheAxisTheRightWay) {
   const double q0 = twin.get_real("q.slew");
   twin.set_real("cmd.slew", 0.5);
   for (int n = 0; n < 300; ++n) ASSERT_EQ(twin.do_step(n * 0.01, 0.01), fmi2OK);
-  EXPECT_GT(twin.get_real("q.slew"), q0 + 0.1);  // 0.1 rad/s demanded for 3 s
-  EXPECT_LT(twin.get_real("q.slew"), q0 + 0.3 * 1.01);
-  EXPECT_GT(twin.get_real("qd.slew"), 0.05);
+  // Drive 64 of 127 (int8) on the slew's 0.2 rad/s valve for 3 s. The oil
+  // that reaches the motor first takes up the 4 mrad backlash gap and
+  // compresses the column and the transmission under the ~10 kN.m of
+  // friction and damping at that speed (10e3 (1/2e7 + 1/5e7) = 0.7 mrad):
+  // the slew lags the flow by less than 5 mrad, and never runs ahead of it
+  // by more than an encoder count (9.6e-5 rad).
+  const double speed = 64.0 / 127 * 0.2, count = 9.5873799e-5;
+  EXPECT_GT(twin.get_real("q.slew"), q0 + 3 * speed - 0.005);
+  EXPECT_LT(twin.get_real("q.slew"), q0 + 3 * speed + count);
+  // The velocity estimate differences encoder readings 10 ms apart: one
+  // count in 10 ms is its resolution.
+  EXPECT_NEAR(twin.get_real("qd.slew"), speed, count / 0.01);
 }
 
 TEST(TwinFmu, StepSizeMustBeAWholeNumberOfPhysicsSteps) {

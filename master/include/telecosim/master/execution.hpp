@@ -4,6 +4,7 @@
 /// Jacobi stepping, events, streamed CSV results, real-time pacing.
 
 #include <atomic>
+#include <chrono>
 #include <functional>
 #include <optional>
 #include <span>
@@ -15,9 +16,19 @@
 
 namespace telecosim::master {
 
+/// The clock real-time pacing reads and sleeps on: steady_clock and
+/// clock_nanosleep unless a test substitutes its own.
+struct PacingClock {
+  std::function<std::chrono::steady_clock::time_point()> now;
+  /// Sleeps until the time point or less (a signal may end it early).
+  std::function<void(std::chrono::steady_clock::time_point)> sleep_until;
+};
+
 struct RunOptions {
   /// Pace each step to wall-clock time divided by this factor (1 = real time).
   std::optional<double> real_time_factor;
+  /// nullptr: the system's steady clock.
+  const PacingClock* clock = nullptr;
   /// Polled after every step; when set, the run finishes that step,
   /// terminates the FMUs and closes the results (SIGINT/SIGTERM).
   const std::atomic<bool>* stop = nullptr;
