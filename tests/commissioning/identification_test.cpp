@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <unistd.h>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -256,9 +257,17 @@ TEST(Identification, RecoversTheHiddenSpeedAndFlagsWhatTheLogCannotTell) {
                             {cm::read_machine_log(held_log)}, options);
   const cm::IdentificationResult r = identifier.run();
   ASSERT_EQ(r.parameters.size(), names.size());
-  // The speed: identified, within 1 % of the hidden value.
+  // The speed: identified, to what the log can tell: a speed over a stroke
+  // read by a 1e-4 rad encoder is known to about a count over the stroke
+  // (the 2e-4 rad of white noise averages out over the samples); three of
+  // those. (Its standard error, from white-noise statistics, is 3x smaller
+  // than the error: quantisation errors are correlated.)
+  const ms::CsvTable logged = ms::read_csv(fit_log);
+  const auto& q = logged.column("plant.q.luff");
+  const double stroke =
+      *std::max_element(q.begin(), q.end()) - *std::min_element(q.begin(), q.end());
   EXPECT_TRUE(r.parameters[0].identified) << r.parameters[0].note;
-  EXPECT_NEAR(r.parameters[0].value / truth[0], 1.0, 0.01);
+  EXPECT_LE(std::abs(std::log(r.parameters[0].value / truth[0])), 3 * 1e-4 / stroke) << stroke;
   // Honesty: whatever is called identified is within 3 sigma (or 1 %) of the
   // truth; whatever is not keeps its prior.
   for (std::size_t i = 0; i < r.parameters.size(); ++i) {

@@ -77,7 +77,13 @@ TEST(Tune, ACandidateWhoseRunFailsIsScoredAsALoss) {
   // Integral order 0: the FOPID-P refuses it at initialisation, the run
   // fails at t = 0: failure_penalty x (2 - 0).
   EXPECT_DOUBLE_EQ(tuner.objective({0.0}), 2000.0);
-  EXPECT_LT(tuner.objective({1.0}), 10.0);
+  // A run that completes scores what runs score, at most: |e| <= step + 1
+  // (the lag's output follows a command within +-1), |du| <= 2 per step.
+  const double worst_run = kStep + 1 + kWeight * 2 / kH;
+  const double working = tuner.objective({1.0});
+  EXPECT_GT(working, 0.0);
+  EXPECT_LT(working, worst_run);
+  EXPECT_LT(worst_run, 2000.0);  // so a failure can never pass for a run
 }
 
 TEST(Tune, TheGainsFileLoadsAndReproducesTheObjective) {

@@ -149,8 +149,12 @@ TEST(OustaloupFilter, MeetsItsStatedAccuracyOnItsBand) {
       worst_db = std::max(worst_db, std::abs(20 * std::log10(std::abs(ratio))));
       worst_deg = std::max(worst_deg, std::abs(std::arg(ratio)) * 180 / kPi);
     }
-    EXPECT_LT(worst_db, 0.1) << "q = " << q;
-    EXPECT_LT(worst_deg, 1.0) << "q = " << q;
+    // The sections' staircase departs from the straight q-slope in
+    // proportion to q (each section's zero and pole sit q of a spacing
+    // apart): docs/controllers.md's 0.059 dB / 0.52 deg at 0.9, 0.033 / 0.30
+    // at 0.5, 0.002 / 0.02 at 0.03. Bounds per unit of order: 0.1 dB, 1 deg.
+    EXPECT_LT(worst_db, 0.1 * std::abs(q)) << "q = " << q;
+    EXPECT_LT(worst_deg, 1.0 * std::abs(q)) << "q = " << q;
   }
 }
 

@@ -145,19 +145,32 @@ class Viewer {
     this.refreshPlots();
   }
 
-  /** Plot data, decimated; one time axis per plot (the first run's). */
+  /**
+   * Plot data, decimated, on the first run's time axis: another run's
+   * series is sampled at those times (its row at or before each; a gap
+   * past its end), so runs recorded on other time grids line up.
+   */
   refreshPlots() {
     for (const { plot, sources } of this.plots) {
       const run = this.runs[0];
       const n = run.length;
       const series = sources.map((s) => {
         const out = new Float64Array(n);
-        const m = Math.min(n, s.run.length);
-        for (let k = 0; k < m; ++k) out[k] = s.f(k);
-        for (let k = m; k < n; ++k) out[k] = NaN;
+        for (let k = 0; k < n; ++k) {
+          if (s.run === run) {
+            out[k] = s.f(k);
+          } else {
+            const t = run.time[k];
+            out[k] = s.run.length && t <= s.run.duration ? s.f(s.run.rowAt(t)) : NaN;
+          }
+        }
         return out;
       });
-      plot.setData(decimate(run.time.slice(0, n), series, kPlotBuckets));
+      const data = decimate(run.time.slice(0, n), series, kPlotBuckets);
+      for (let i = 1; i < data.length; ++i) {
+        data[i] = data[i].map((v) => (Number.isFinite(v) ? v : null));  // uPlot's gap
+      }
+      plot.setData(data);
     }
   }
 
