@@ -31,26 +31,37 @@ double apply_at_one(double q, double h, FractionalMethod method,
 struct Case {
   const char* name;
   double q;
+  double power;  // f = t^power
   std::function<double(double)> f;
   double exact;  // (D^q f)(1)
 };
 
 std::vector<Case> cases() {
   return {
-      {"I^0.5 of 1", -0.5, [](double) { return 1.0; }, 1.0 / std::tgamma(1.5)},
-      {"I^0.3 of 1", -0.3, [](double) { return 1.0; }, 1.0 / std::tgamma(1.3)},
-      {"D^0.47 of t", 0.47, [](double t) { return t; }, 1.0 / std::tgamma(2 - 0.47)},
-      {"D^0.5 of t^2", 0.5, [](double t) { return t * t; }, 2.0 / std::tgamma(3 - 0.5)},
-      {"D^1.47 of t^2", 1.47, [](double t) { return t * t; }, 2.0 / std::tgamma(3 - 1.47)},
-      {"I^0.6 of t^2", -0.6, [](double t) { return t * t; }, 2.0 / std::tgamma(3 + 0.6)},
+      {"I^0.5 of 1", -0.5, 0, [](double) { return 1.0; }, 1.0 / std::tgamma(1.5)},
+      {"I^0.3 of 1", -0.3, 0, [](double) { return 1.0; }, 1.0 / std::tgamma(1.3)},
+      {"D^0.47 of t", 0.47, 1, [](double t) { return t; }, 1.0 / std::tgamma(2 - 0.47)},
+      {"D^0.5 of t^2", 0.5, 2, [](double t) { return t * t; }, 2.0 / std::tgamma(3 - 0.5)},
+      {"D^1.47 of t^2", 1.47, 2, [](double t) { return t * t; }, 2.0 / std::tgamma(3 - 1.47)},
+      {"I^0.6 of t^2", -0.6, 2, [](double t) { return t * t; }, 2.0 / std::tgamma(3 + 0.6)},
   };
 }
 
 TEST(FractionalOperator, GrunwaldLetnikovMatchesAnalyticResults) {
+  // GL is first order with a known leading error at t = 1: for t^p (p >= 1,
+  // smooth from zero) -(q h / 2) D^(q+1) t^p = -(q h / 2) Gamma(p+1) /
+  // Gamma(p-q); for the constant 1, sampled from t = 0 where the zero
+  // history jumps to it, the weights' partial sum gives h^a Gamma(n+a+1) /
+  // (Gamma(a+1) n!) for I^a: an error a (a+1) h / (2 Gamma(a+1)). What is
+  // left is the next order, h relative to that: 1 % of it at h = 1e-3.
+  const double h = 1e-3;
   for (const Case& c : cases()) {
-    EXPECT_NEAR(apply_at_one(c.q, 1e-3, FractionalMethod::kGrunwaldLetnikov, c.f), c.exact,
-                2e-3 * std::max(1.0, std::abs(c.exact)))
-        << c.name;
+    const double p = c.power;
+    const double a = -c.q;
+    const double leading = p == 0 ? a * (a + 1) * h / (2 * std::tgamma(a + 1))
+                                  : -c.q * h / 2 * std::tgamma(p + 1) / std::tgamma(p - c.q);
+    const double error = apply_at_one(c.q, h, FractionalMethod::kGrunwaldLetnikov, c.f) - c.exact;
+    EXPECT_NEAR(error, leading, 0.01 * std::abs(leading)) << c.name;
   }
 }
 
