@@ -55,8 +55,17 @@ TEST(FopidP, FirstSampleDoesNotKick) {
   EXPECT_DOUBLE_EQ(c.update(0.2), 5.98 * 0.2);
   for (double mu : {0.5, 0.9}) {
     FopidP d({.kp = 0, .ki = 0, .kd = 1, .lambda = 1.03, .mu = mu, .kpred = 0}, s);
-    // Only the truncated tail of a constant history remains, and the roll-off.
-    EXPECT_LT(std::abs(d.update(0.2)), 0.2 * std::pow(0.001, -mu) * 0.05) << mu;
+    // The memory is filled with the first sample, so only the truncated
+    // tail of the GL sum of a constant remains: h^-mu e_0 sum_{k<=N} w_k,
+    // and sum_{k<=N} (-1)^k C(mu, k) = Gamma(N+1-mu) / (Gamma(N+1)
+    // Gamma(1-mu)) (a binomial identity), through the roll-off (1 - alpha).
+    const double h = s.sample_period_s, n = static_cast<double>(s.fractional.memory_length);
+    const double alpha =
+        s.derivative_filter_time_constant_s / (s.derivative_filter_time_constant_s + h);
+    const double tail =
+        std::exp(std::lgamma(n + 1 - mu) - std::lgamma(n + 1) - std::lgamma(1 - mu));
+    const double expected = (1 - alpha) * std::pow(h, -mu) * 0.2 * tail;
+    EXPECT_NEAR(d.update(0.2), expected, 1e-9 * expected) << mu;
   }
 }
 

@@ -164,25 +164,29 @@ TEST(TwinHydraulics, RaisingTheBoomIsSlowedWhereThePumpReachesItsPowerLimit) {
     Twin twin(urdf(), p);
     twin.set_configuration({0, 0.3, 6.0, 0.3, 0, 0, 1.0}, masses[i]);
     twin.set_command(kLuff, 1.0);
-    twin.advance(2000);  // settle, then average over 1 s
-    const double q0 = twin.axis_position(kLuff), v0 = twin.axis_velocity(kLuff);
-    const double tau0 = twin.effort(kLuff);
-    double pump_mean = 0;
-    for (int n = 0; n < 250; ++n) {
-      twin.advance(1);
-      pump_mean += twin.hydraulics().supply.pump_pressure_Pa / 500;
-    }
+    twin.advance(2000);  // settle, then 1 s of least-squares slopes and means
+    const int steps = 500;
+    const double h = p.physics_step_s;
+    double s_tt = 0, s_q = 0, s_v = 0, s_tw = 0, pump_mean = 0;
+    double k = 0, hold = 0, inertia = 0;
     const AxisParameters& luff = p.axes[kLuff];
-    const double k = luff.actuator.displacement(twin.actuator_position(kLuff), 1);
-    const double hold = twin.holding_efforts()[kLuff];
-    const double inertia = twin.link_inertia(kLuff) + luff.motor_inertia;
-    for (int n = 0; n < 250; ++n) {
-      twin.advance(1);
-      pump_mean += twin.hydraulics().supply.pump_pressure_Pa / 500;
+    for (int n = 0; n <= steps; ++n) {
+      const double t = (n - steps / 2.0) * h;
+      s_tt += t * t;
+      s_q += t * twin.axis_position(kLuff);
+      s_v += t * twin.axis_velocity(kLuff);
+      // The oil column's and the transmission's give, as in mean_speeds.
+      s_tw += t * (twin.effort(kLuff) / luff.hydraulic_stiffness +
+                   twin.state().motor_position[kLuff] - twin.axis_position(kLuff));
+      pump_mean += twin.hydraulics().supply.pump_pressure_Pa / (steps + 1);
+      if (n == steps / 2) {  // the window's middle: the load there
+        k = luff.actuator.displacement(twin.actuator_position(kLuff), 1);
+        hold = twin.holding_efforts()[kLuff];
+        inertia = twin.link_inertia(kLuff) + luff.motor_inertia;
+      }
+      if (n < steps) twin.advance(1);
     }
-    const double acceleration = (twin.axis_velocity(kLuff) - v0) / 1.0;
-    const double relaxation =
-        (twin.effort(kLuff) - tau0) / 1.0 * (1 / luff.hydraulic_stiffness + 1 / luff.stiffness);
+    const double speed = s_q / s_tt, acceleration = s_v / s_tt, relaxation = s_tw / s_tt;
     double v = 0, Q = 0, pump = 0;
     for (int n = 0; n < 100; ++n) {
       const double tau =
@@ -192,8 +196,13 @@ TEST(TwinHydraulics, RaisingTheBoomIsSlowedWhereThePumpReachesItsPowerLimit) {
           {luff.actuator.valve_flow_m3_s, p.pump.max_flow_m3_s, p.pump.power_limit_W / pump});
       v = Q / k - relaxation;
     }
+    // The estimate is quasi-static: it leaves out the motor side's lag
+    // behind the link (its damping times the twist rate) and the hanging
+    // panel's own motion, measured at 1e-4 to 7e-4 of the speed and the
+    // pressure; leaving out a damper (the motor's) puts it off by more
+    // than 2e-3.
     EXPECT_EQ(Q < luff.actuator.valve_flow_m3_s, power_limited[i]) << masses[i];
-    EXPECT_NEAR(twin.axis_position(kLuff) - q0, v, 2e-3 * v) << masses[i] << " kg";
+    EXPECT_NEAR(speed, v, 2e-3 * v) << masses[i] << " kg";
     EXPECT_NEAR(pump_mean, pump, 2e-3 * pump) << masses[i];
     if (power_limited[i]) {
       EXPECT_NEAR(
