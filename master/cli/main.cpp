@@ -168,7 +168,8 @@ std::pair<std::string, int> live_address(const std::string& text) {
 
 int run_config(const std::string& path, const std::vector<std::string>& sets,
                std::optional<double> stop_time, const std::string& output,
-               std::optional<double> real_time, bool validate_only, const std::string& live = "") {
+               std::optional<double> real_time, bool validate_only, const std::string& live = "",
+               bool live_wait = false) {
   // Before anything is unpacked: a signal while the FMUs load still leaves
   // through the destructors that remove them.
   stop_on_signals();
@@ -210,6 +211,13 @@ int run_config(const std::string& path, const std::vector<std::string>& sets,
     };
     options.observer = &observer;
     std::fprintf(stderr, "live view on http://%s:%d/\n", host.c_str(), viewer->port());
+    if (live_wait) {
+      std::fprintf(stderr, "waiting for a viewer to open it\n");
+      if (!viewer->wait_for_viewer(g_stop)) {
+        std::fprintf(stderr, "interrupted while waiting for a viewer: nothing run\n");
+        return 130;
+      }
+    }
   }
   // Said once the FMUs are initialised: a caller waiting to interrupt the
   // run (or to watch it) knows from this line that it steps.
@@ -342,6 +350,9 @@ int main(int argc, char** argv) {
   std::string live;
   run_cmd->add_option("--live", live,
                       "serve a live view of the run at [ADDR:]PORT (loopback; 0: any free port)");
+  bool live_wait = false;
+  run_cmd->add_flag("--live-wait", live_wait,
+                    "with --live: start the run once a browser has opened the view");
 
   std::string validate_path;
   auto* validate_cmd =
@@ -563,7 +574,7 @@ int main(int argc, char** argv) {
   try {
     if (*run_cmd) {
       if (run_cmd->count("--real-time") && !real_time) real_time = 1.0;
-      return run_config(config_path, sets, stop_time, output, real_time, false, live);
+      return run_config(config_path, sets, stop_time, output, real_time, false, live, live_wait);
     }
     if (*validate_cmd) return run_config(validate_path, {}, {}, "", {}, true);
     if (*export_cmd) {

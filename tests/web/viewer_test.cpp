@@ -313,17 +313,15 @@ std::string file_text(const fs::path& file) {
 TEST(ViewLive, AViewerGetsEveryRowInOrderAndTheRunIsTheSameWithout) {
   TempDir dir;
   const std::string config = (fs::path(TELECOSIM_EXAMPLES_DIR) / "step_response.yaml").string();
-  // Paced at 4x real time (3 s): the viewer watches while the run goes.
-  Cli run("run " + config + " --live 0 --real-time 4 --output " +
-          (dir.path() / "live.csv").string());
+  // The run starts once the viewer has asked for the page (--live-wait),
+  // then goes at its own pace: the viewer watches while it goes.
+  Cli run("run " + config + " --live 0 --live-wait --output " + (dir.path() / "live.csv").string());
   const int port = run.port();
   ASSERT_GT(port, 0) << run.output();
+  // Asking for the stream is what starts the run (the page itself is
+  // checked on a server of the test's own, below).
   httplib::Client client("127.0.0.1", port);
   client.set_read_timeout(60, 0);
-  const auto home = client.Get("/");
-  ASSERT_TRUE(home) << httplib::to_string(home.error());
-  EXPECT_EQ(home->status, 200);
-  EXPECT_THAT(home->body, HasSubstr("\"live\":true"));
   std::string stream;
   const auto events = client.Get("/events", [&](const char* data, std::size_t n) {
     stream.append(data, n);
@@ -362,7 +360,7 @@ TEST(ViewLive, AViewerGetsEveryRowInOrderAndTheRunIsTheSameWithout) {
 TEST(ViewLive, AViewerThatStopsReadingCostsItsRowsNotTheRun) {
   TempDir dir;
   const std::string config = (fs::path(TELECOSIM_EXAMPLES_DIR) / "step_response.yaml").string();
-  Cli run("run " + config + " --live 0 --output " + (dir.path() / "live.csv").string());
+  Cli run("run " + config + " --live 0 --live-wait --output " + (dir.path() / "live.csv").string());
   const int port = run.port();
   ASSERT_GT(port, 0) << run.output();
   // A client that asks for the stream and never reads a byte of it: a
@@ -385,6 +383,15 @@ TEST(ViewLive, AViewerThatStopsReadingCostsItsRowsNotTheRun) {
 TEST(ViewLive, AClientThatFallsBehindSkipsAheadAndSaysHowManyRowsItMissed) {
   LiveServer server("127.0.0.1", 0, machine(), "burst", /*max_lag_rows=*/1000);
   server.begin({"time", "plant.q.slew"}, {"s", "rad"});
+  // The page: the live viewer, without rows.
+  {
+    httplib::Client client("127.0.0.1", server.port());
+    const auto home = client.Get("/");
+    ASSERT_TRUE(home) << httplib::to_string(home.error());
+    EXPECT_EQ(home->status, 200);
+    EXPECT_THAT(home->body, HasSubstr("\"live\":true"));
+    EXPECT_EQ(home->body.find("\"columns\":"), std::string::npos);
+  }
   std::promise<void> streaming;
   std::string stream;
   std::thread viewer([&] {

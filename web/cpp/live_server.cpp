@@ -61,6 +61,7 @@ LiveServer::LiveServer(const std::string& host, int port, Machine machine, std::
       chunks_(std::make_unique<std::atomic<double*>[]>(kMaxChunks)) {
   for (std::size_t k = 0; k < kMaxChunks; ++k) chunks_[k].store(nullptr);
   server_->Get("/", [this](const httplib::Request&, httplib::Response& res) {
+    viewer_arrived();
     if (!wait_for_begin()) {
       res.status = 503;
       res.set_content("the run ended before it recorded anything", "text/plain");
@@ -69,6 +70,7 @@ LiveServer::LiveServer(const std::string& host, int port, Machine machine, std::
     res.set_content(page_, "text/html; charset=utf-8");
   });
   server_->Get("/events", [this](const httplib::Request&, httplib::Response& res) {
+    viewer_arrived();
     if (!wait_for_begin()) {
       res.status = 503;
       return;
@@ -165,6 +167,22 @@ void LiveServer::finish(bool ok, const std::string& message) {
   ok_ = ok;
   message_ = message;
   changed_.notify_all();
+}
+
+void LiveServer::viewer_arrived() {
+  std::lock_guard lock(mutex_);
+  ++viewers_asked_;
+  changed_.notify_all();
+}
+
+bool LiveServer::wait_for_viewer(const std::atomic<bool>& stop) {
+  std::unique_lock lock(mutex_);
+  // Polled every 100 ms for `stop`: a signal handler cannot notify.
+  while (!changed_.wait_for(lock, std::chrono::milliseconds(100),
+                            [this] { return viewers_asked_ > 0 || finished_; })) {
+    if (stop.load()) return false;
+  }
+  return viewers_asked_ > 0;
 }
 
 void LiveServer::drain(double timeout_s) {

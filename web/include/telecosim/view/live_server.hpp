@@ -48,6 +48,10 @@ class LiveServer {
   /// The run has ended: clients get the rest of the rows and a last status
   /// ("finished", or "failed" with `message`), then their stream ends.
   void finish(bool ok, const std::string& message);
+  /// Blocks until a browser has asked for the page or the stream (for runs
+  /// that should start only once someone watches).
+  /// @return false if `stop` was set first.
+  bool wait_for_viewer(const std::atomic<bool>& stop);
   /// Blocks until every client connected now has its last status, or
   /// `timeout_s` has passed (a vanished client is not waited for longer).
   void drain(double timeout_s);
@@ -59,6 +63,7 @@ class LiveServer {
   void stream(Client& client, std::string& out);
   /// @return false if the run ended before begin().
   bool wait_for_begin();
+  void viewer_arrived();
   [[nodiscard]] const double* row_data(std::size_t row) const;
 
   static constexpr std::size_t kChunkRows = 4096;
@@ -91,6 +96,7 @@ class LiveServer {
   bool ok_ = true;
   std::string message_;
   int clients_open_ = 0;
+  int viewers_asked_ = 0;  ///< requests for the stream so far
 };
 
 }  // namespace telecosim::view
