@@ -266,6 +266,14 @@ class Twin::Impl {
     }
   }
 
+  /// Simbody's system at `s`, realised to `stage` (for its energies).
+  const SimTK::MultibodySystem& realised(const TwinState& s, SimTK::Stage stage) {
+    write(s);
+    sync_simbody();
+    model_->system().realize(state_, stage);
+    return model_->system();
+  }
+
   void apply_locks(const std::array<bool, kTwinAxes>& want) {
     for (std::size_t a = 0; a < kTwinAxes; ++a) {
       if (want[a] == locked_[a]) continue;
@@ -661,10 +669,7 @@ double Twin::link_inertia(std::size_t axis) const {
 
 double Twin::kinetic_energy() const {
   Impl& m = *impl_;
-  m.write(state_);
-  m.sync_simbody();
-  m.model_->system().realize(m.state_, SimTK::Stage::Velocity);
-  double e = m.model_->system().calcKineticEnergy(m.state_);
+  double e = m.realised(state_, SimTK::Stage::Velocity).calcKineticEnergy(m.state_);
   for (std::size_t a = 0; a < kTwinAxes; ++a) {
     const AxisParameters& p = parameters_.axes[a];
     if (p.compliance) {
@@ -676,10 +681,7 @@ double Twin::kinetic_energy() const {
 
 double Twin::potential_energy() const {
   Impl& m = *impl_;
-  m.write(state_);
-  m.sync_simbody();
-  m.model_->system().realize(m.state_, SimTK::Stage::Dynamics);
-  double e = m.model_->system().calcPotentialEnergy(m.state_);
+  double e = m.realised(state_, SimTK::Stage::Dynamics).calcPotentialEnergy(m.state_);
   for (std::size_t a = 0; a < kTwinAxes; ++a) {
     const auto& joints = m.axis_joints_[a];
     for (std::size_t k = 1; k < joints.size(); ++k) {
