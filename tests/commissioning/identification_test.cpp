@@ -260,8 +260,8 @@ TEST(Identification, RecoversTheHiddenSpeedAndFlagsWhatTheLogCannotTell) {
   // The speed: identified, to what the log can tell: a speed over a stroke
   // read by a 1e-4 rad encoder is known to about a count over the stroke
   // (the 2e-4 rad of white noise averages out over the samples); three of
-  // those. (Its standard error, from white-noise statistics, is 3x smaller
-  // than the error: quantisation errors are correlated.)
+  // those. (Not its reported standard error: on this log that is several
+  // times smaller than the error.)
   const ms::CsvTable logged = ms::read_csv(fit_log);
   const auto& q = logged.column("plant.q.luff");
   const double stroke =
