@@ -119,8 +119,6 @@ LiveServer::~LiveServer() {
 
 void LiveServer::begin(const std::vector<std::string>& names,
                        const std::vector<std::string>& units) {
-  names_ = names;
-  units_ = units;
   width_ = names.size();
   RunTable run{title_, title_, {}};
   run.table.names = names;

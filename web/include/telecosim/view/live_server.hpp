@@ -56,8 +56,6 @@ class LiveServer {
   /// `timeout_s` has passed (a vanished client is not waited for longer).
   void drain(double timeout_s);
 
-  [[nodiscard]] std::size_t rows() const { return published_.load(std::memory_order_acquire); }
-
  private:
   struct Client;
   void stream(Client& client, std::string& out);
@@ -77,7 +75,6 @@ class LiveServer {
   int port_ = 0;
 
   // Written before the first row is published (begin), read-only after.
-  std::vector<std::string> names_, units_;
   std::string page_;
   std::atomic<bool> begun_{false};
   std::size_t width_ = 0;
