@@ -184,7 +184,8 @@ double nrmse(const MachineLog& log, std::size_t axis, const std::vector<double>&
 
 struct Identifier::Group {
   std::string name;                            ///< "luff", "hydraulics", "all"
-  std::vector<std::size_t> free;               ///< indices into parameters_
+  std::vector<std::size_t> parameters;         ///< indices into parameters_
+  std::vector<std::size_t> free;               ///< those being fitted (a pass's subset)
   std::vector<std::size_t> logs;               ///< fitting logs that excite the group's axes
   std::vector<std::vector<std::size_t>> axes;  ///< per group log: the axes compared
   std::vector<double>* values = nullptr;       ///< every parameter's current value
@@ -287,10 +288,11 @@ Identifier::Identifier(TwinParameterFile base, std::vector<FreeParameter> parame
   if (fitting_.empty()) throw std::invalid_argument("identify needs at least one log");
   if (parameters_.empty()) throw std::invalid_argument("identify needs free parameters");
   if (options_.presearch < 0 || options_.starts < 1 || options_.max_iterations < 1 ||
-      !(options_.step > 0) || !(options_.max_relative_error > 0) || options_.robust_scale < 0) {
+      options_.sweeps < 1 || !(options_.step > 0) || !(options_.max_relative_error > 0) ||
+      options_.robust_scale < 0 || !(options_.horizon_s >= 0)) {
     throw std::invalid_argument(
-        "identify: --presearch >= 0, --starts >= 1, --iterations >= 1, --step > 0 and "
-        "--max-relative-error > 0 are required");
+        "identify: --presearch >= 0, --starts >= 1, --iterations >= 1, --sweeps >= 1, --step > 0, "
+        "--max-relative-error > 0 and --horizon >= 0 are required");
   }
   twin_ = fmu_import::Fmu::load(options_.twin_fmu);
   scratch_ =
@@ -332,11 +334,23 @@ std::vector<std::optional<std::vector<double>>> Identifier::residuals(
         master::TrialOutcome o;
         o.ok = true;
         const double scale = 1 / std::sqrt(static_cast<double>(log.rows()));
+        // With a horizon: the error's change over the last W rows, so an
+        // offset the replay picks up (a stick-slip sequence that ends one
+        // slip apart) counts for W rows, not for the rest of the log.
+        const std::size_t window =
+            options_.horizon_s > 0
+                ? std::max<std::size_t>(
+                      1, static_cast<std::size_t>(std::lround(options_.horizon_s / log.step_s)))
+                : 0;
+        std::vector<double> e(log.rows());
         for (std::size_t a : group.axes[g]) {
           const double range = std::max(range_of(log.q[a]), 1e-9);
           for (std::size_t k = 0; k < log.rows(); ++k) {
-            const double e = position_error(a, r.q[a][k], log.q[a][k]) / range;
-            o.values.push_back(huber(e, options_.robust_scale) * scale);
+            e[k] = position_error(a, r.q[a][k], log.q[a][k]) / range;
+          }
+          for (std::size_t k = 0; k < log.rows(); ++k) {
+            const double d = window > 0 ? e[k] - e[k >= window ? k - window : 0] : e[k];
+            o.values.push_back(huber(d, options_.robust_scale) * scale);
           }
         }
         return o;
@@ -362,6 +376,36 @@ double cost_of(const std::vector<double>& r) {
   return 0.5 * std::inner_product(r.begin(), r.end(), r.begin(), 0.0);
 }
 
+/// How far the cost along one parameter's axis departs from a smooth bowl:
+/// the rms residual of a least-squares cubic (a bowl steeper on one side)
+/// through the cost `c0` at the optimum and the costs at `offsets` from it
+/// (a failed replay left out; 0 where fewer than six points remain). Stick-slip makes the
+/// replay's cost rough on a scale far below the valley's width: an
+/// optimiser stops in any dip of that depth, an uncertainty of the optimum
+/// that the residual's statistics do not see.
+/// Where the roughness is probed, in units of the probe distance.
+constexpr std::array<double, 6> kProbes{1.0, -1.0, 0.5, -0.5, 0.25, -0.25};
+
+double cost_roughness(double c0, const std::vector<std::optional<std::vector<double>>>& probes,
+                      const std::vector<double>& offsets) {
+  std::vector<std::pair<double, double>> points{{0.0, c0}};
+  for (std::size_t k = 0; k < probes.size(); ++k) {
+    if (probes[k] && offsets[k] != 0) points.emplace_back(offsets[k], cost_of(*probes[k]));
+  }
+  if (points.size() < 6) return 0;
+  const double scale = std::abs(offsets[0]) > 0 ? std::abs(offsets[0]) : 1.0;
+  Eigen::MatrixXd A(static_cast<Eigen::Index>(points.size()), 4);
+  Eigen::VectorXd c(static_cast<Eigen::Index>(points.size()));
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const auto kk = static_cast<Eigen::Index>(k);
+    const double d = points[k].first / scale;
+    A.row(kk) << 1.0, d, d * d, d * d * d;
+    c(kk) = points[k].second;
+  }
+  const Eigen::VectorXd fit = A.colPivHouseholderQr().solve(c);
+  return std::sqrt((c - A * fit).squaredNorm() / static_cast<double>(points.size() - 4));
+}
+
 }  // namespace
 
 IdentificationResult Identifier::run() {
@@ -380,7 +424,7 @@ IdentificationResult Identifier::run() {
                         const std::optional<std::size_t>& axis) {
     Group g;
     g.name = std::move(name);
-    g.free = std::move(free);
+    g.parameters = g.free = std::move(free);
     g.values = &values;
     for (std::size_t l = 0; l < fitting_.size(); ++l) {
       std::vector<std::size_t> axes;
@@ -421,233 +465,300 @@ IdentificationResult Identifier::run() {
     result.parameters[i].value = result.parameters[i].fitted = parameters_[i].prior;
   }
 
-  for (Group& g : groups) {
-    if (g.logs.empty()) {
-      for (std::size_t i : g.free) {
-        result.parameters[i].note = "no log commands its axis";
-        result.parameters[i].relative_error = INFINITY;
+  // Sweeps over the groups (Gauss-Seidel): each group's first fit sees the
+  // other axes at their priors, which the twin's couplings (a held
+  // telescope's compliance under the luffing boom) turn into a model error;
+  // the next sweep refits each group from where it ended, with the others
+  // at their identified values, and its judgement is the one reported.
+  const int sweeps = groups.size() > 1 ? options_.sweeps : 1;
+  std::vector<double> fitted = values;  // each parameter's last fit with its group all free
+  for (int sweep = 0; sweep < sweeps; ++sweep) {
+    const std::string prefix = sweeps > 1 ? "sweep " + std::to_string(sweep + 1) + ": " : "";
+    for (Group& g : groups) {
+      if (g.logs.empty()) {
+        if (sweep > 0) continue;
+        for (std::size_t i : g.free) {
+          result.parameters[i].note = "no log commands its axis";
+          result.parameters[i].relative_error = INFINITY;
+        }
+        say(g.name + ": no log excites it; its parameters keep their priors");
+        continue;
       }
-      say(g.name + ": no log excites it; its parameters keep their priors");
-      continue;
-    }
-    // Fit every free parameter; judge each against that best fit; refit the
-    // determined ones once with the others back at their priors.
-    std::vector<std::size_t> free = g.free;
-    for (int pass = 0; pass < 2 && !free.empty(); ++pass) {
-      g.free = free;
-      const std::size_t p = free.size();
-      std::vector<double> lower(p), upper(p), start(p);
-      for (std::size_t i = 0; i < p; ++i) {
-        const FreeParameter& f = parameters_[free[i]];
-        lower[i] = std::log(f.lower / f.prior);
-        upper[i] = std::log(f.upper / f.prior);
-        start[i] = std::log(values[free[i]] / f.prior);
-      }
-      // Pre-search: the current values and seeded samples of the box (each
-      // group and pass its own stream: an axis's result does not depend on
-      // how the others went).
-      std::seed_seq seeds{options_.seed, static_cast<std::uint64_t>(&g - groups.data()),
-                          static_cast<std::uint64_t>(pass)};
-      std::mt19937_64 rng(seeds);
-      std::vector<std::vector<double>> samples{start};
-      for (int s = 0; s < options_.presearch; ++s) {
-        std::vector<double> x(p);
+      // Fit every free parameter; judge each against that best fit; refit the
+      // determined ones once with the others back at their priors.
+      std::vector<std::size_t> free = g.parameters;
+      for (int pass = 0; pass < 2 && !free.empty(); ++pass) {
+        g.free = free;
+        const std::size_t p = free.size();
+        std::vector<double> lower(p), upper(p), start(p);
         for (std::size_t i = 0; i < p; ++i) {
-          x[i] = std::uniform_real_distribution<double>(lower[i], upper[i])(rng);
+          const FreeParameter& f = parameters_[free[i]];
+          lower[i] = std::log(f.lower / f.prior);
+          upper[i] = std::log(f.upper / f.prior);
+          start[i] = std::log(values[free[i]] / f.prior);
         }
-        samples.push_back(x);
-      }
-      std::vector<std::vector<double>> points;
-      for (const auto& x : samples) points.push_back(with_group(parameters_, g, x.data()));
-      const auto r = residuals(g, points);
-      std::vector<std::pair<double, std::size_t>> ranked;
-      for (std::size_t s = 0; s < samples.size(); ++s) {
-        ranked.emplace_back(r[s] ? cost_of(*r[s]) : INFINITY, s);
-      }
-      std::stable_sort(ranked.begin(), ranked.end());
-      std::vector<double> best;
-      std::vector<std::pair<double, std::vector<double>>> fits;  // every local fit's cost and x
-      double best_cost = INFINITY;
-      for (int s = 0; s < std::min<int>(options_.starts, static_cast<int>(ranked.size())); ++s) {
-        if (!std::isfinite(ranked[s].first)) break;
-        std::vector<double> x = samples[ranked[s].second];
-        ceres::Problem problem;
-        problem.AddResidualBlock(new ReplayCost(*this, g), nullptr, x.data());
-        for (std::size_t i = 0; i < p; ++i) {
-          problem.SetParameterLowerBound(x.data(), static_cast<int>(i), lower[i]);
-          problem.SetParameterUpperBound(x.data(), static_cast<int>(i), upper[i]);
+        // Pre-search: the current values and seeded samples of the box (each
+        // group and pass its own stream: an axis's result does not depend on
+        // how the others went). A later sweep starts from the current values
+        // and the group's last fit: the valley is found.
+        std::seed_seq seeds{options_.seed, static_cast<std::uint64_t>(&g - groups.data()),
+                            static_cast<std::uint64_t>(pass)};
+        std::mt19937_64 rng(seeds);
+        std::vector<std::vector<double>> samples{start};
+        if (sweep > 0 && pass == 0) {
+          std::vector<double> x(p);
+          for (std::size_t i = 0; i < p; ++i) {
+            x[i] = std::log(fitted[free[i]] / parameters_[free[i]].prior);
+          }
+          if (x != start) samples.push_back(x);
         }
-        ceres::Solver::Options o;
-        o.max_num_iterations = options_.max_iterations;
-        o.linear_solver_type = ceres::DENSE_QR;
-        o.num_threads = 1;
-        o.logging_type = ceres::SILENT;
-        o.function_tolerance = 1e-10;
-        o.parameter_tolerance = 1e-8;
-        ceres::Solver::Summary summary;
-        ceres::Solve(o, &problem, &summary);
-        say(g.name + ": local fit " + std::to_string(s + 1) + " from cost " +
-            exact_number(ranked[s].first) + ": " + exact_number(summary.final_cost) + " after " +
-            std::to_string(summary.iterations.size()) + " iterations (" +
-            ceres::TerminationTypeToString(summary.termination_type) + ")");
-        fits.emplace_back(summary.final_cost, x);
-        if (summary.final_cost < best_cost) {
-          best_cost = summary.final_cost;
-          best = x;
+        // The box is searched once; a refit (pass 2) starts where the fit
+        // ended, with one local fit; a later sweep from the current values
+        // and from the last fit, if they differ.
+        const bool search = sweep == 0 && pass == 0;
+        for (int s = 0; search && s < options_.presearch; ++s) {
+          std::vector<double> x(p);
+          for (std::size_t i = 0; i < p; ++i) {
+            x[i] = std::uniform_real_distribution<double>(lower[i], upper[i])(rng);
+          }
+          samples.push_back(x);
         }
-      }
-      if (best.empty()) {
-        throw std::runtime_error(
-            g.name + ": the twin failed on every starting point: " +
-            (r[0] ? std::string("no finite cost") : "check the parameter bounds"));
-      }
-      for (std::size_t i = 0; i < p; ++i)
-        values[free[i]] = parameters_[free[i]].prior * std::exp(best[i]);
+        std::vector<std::vector<double>> points;
+        for (const auto& x : samples) points.push_back(with_group(parameters_, g, x.data()));
+        const auto r = residuals(g, points);
+        std::vector<std::pair<double, std::size_t>> ranked;
+        for (std::size_t s = 0; s < samples.size(); ++s) {
+          ranked.emplace_back(r[s] ? cost_of(*r[s]) : INFINITY, s);
+        }
+        std::stable_sort(ranked.begin(), ranked.end());
+        std::vector<double> best;
+        std::vector<std::pair<double, std::vector<double>>> fits;  // every local fit's cost and x
+        double best_cost = INFINITY;
+        const int starts = pass == 0 ? options_.starts : 1;
+        for (int s = 0; s < std::min<int>(starts, static_cast<int>(ranked.size())); ++s) {
+          if (!std::isfinite(ranked[s].first)) break;
+          std::vector<double> x = samples[ranked[s].second];
+          ceres::Problem problem;
+          problem.AddResidualBlock(new ReplayCost(*this, g), nullptr, x.data());
+          for (std::size_t i = 0; i < p; ++i) {
+            problem.SetParameterLowerBound(x.data(), static_cast<int>(i), lower[i]);
+            problem.SetParameterUpperBound(x.data(), static_cast<int>(i), upper[i]);
+          }
+          ceres::Solver::Options o;
+          o.max_num_iterations = options_.max_iterations;
+          o.linear_solver_type = ceres::DENSE_QR;
+          o.num_threads = 1;
+          o.logging_type = ceres::SILENT;
+          o.function_tolerance = 1e-10;
+          o.parameter_tolerance = 1e-8;
+          // No projected line search after each step (Ceres's default with
+          // bounds): its points each cost a Jacobian, p + 1 replays, for a
+          // step the trust region would have found as well.
+          o.max_num_line_search_step_size_iterations = 0;
+          ceres::Solver::Summary summary;
+          const std::size_t replays_before = replays_;
+          ceres::Solve(o, &problem, &summary);
+          say(prefix + g.name + ": local fit " + std::to_string(s + 1) + " from cost " +
+              exact_number(ranked[s].first) + ": " + exact_number(summary.final_cost) + " after " +
+              std::to_string(summary.iterations.size()) + " iterations, " +
+              std::to_string(replays_ - replays_before) + " replays (" +
+              ceres::TerminationTypeToString(summary.termination_type) + ")");
+          fits.emplace_back(summary.final_cost, x);
+          if (summary.final_cost < best_cost) {
+            best_cost = summary.final_cost;
+            best = x;
+          }
+        }
+        if (best.empty()) {
+          throw std::runtime_error(
+              g.name + ": the twin failed on every starting point: " +
+              (r[0] ? std::string("no finite cost") : "check the parameter bounds"));
+        }
+        for (std::size_t i = 0; i < p; ++i)
+          values[free[i]] = parameters_[free[i]].prior * std::exp(best[i]);
 
-      // Jacobian at the optimum: covariance s^2 (J^T J)^-1, s^2 from the
-      // residuals with their lag-1 autocorrelation (model error is not white).
-      // The Jacobian for the errors is a central secant over +-h_c
-      // (covariance_step, wider than the fit's): on a cost that stiction and
-      // quantisation make kinked, a narrow secant can be steep where the
-      // valley is wide, and call a parameter precise that is not.
-      std::vector<std::vector<double>> around{with_group(parameters_, g, best.data())};
-      for (std::size_t j = 0; j < p; ++j) {
-        for (const double side : {1.0, -1.0}) {
-          std::vector<double> xs = best;
-          xs[j] = std::clamp(xs[j] + side * options_.covariance_step, lower[j], upper[j]);
-          around.push_back(with_group(parameters_, g, xs.data()));
+        // Jacobian at the optimum: covariance s^2 (J^T J)^-1, s^2 from the
+        // residuals with their lag-1 autocorrelation (model error is not white).
+        // The Jacobian for the errors is a central secant over +-h_c
+        // (covariance_step, wider than the fit's): on a cost that stiction and
+        // quantisation make kinked, a narrow secant can be steep where the
+        // valley is wide, and call a parameter precise that is not.
+        std::vector<std::vector<double>> around{with_group(parameters_, g, best.data())};
+        for (std::size_t j = 0; j < p; ++j) {
+          for (const double side : {1.0, -1.0}) {
+            std::vector<double> xs = best;
+            xs[j] = std::clamp(xs[j] + side * options_.covariance_step, lower[j], upper[j]);
+            around.push_back(with_group(parameters_, g, xs.data()));
+          }
         }
-      }
-      const auto rs = residuals(g, around);
-      if (!rs[0]) throw std::runtime_error(g.name + ": the twin failed at the optimum");
-      std::vector<double> res = *rs[0], jac(g.residual_count * p, 0.0);
-      for (std::size_t j = 0; j < p; ++j) {
-        const double hi = std::min(best[j] + options_.covariance_step, upper[j]);
-        const double lo = std::max(best[j] - options_.covariance_step, lower[j]);
-        const auto& plus = rs[1 + 2 * j] ? rs[1 + 2 * j] : rs[0];
-        const auto& minus = rs[2 + 2 * j] ? rs[2 + 2 * j] : rs[0];
-        const double width = (rs[1 + 2 * j] ? hi : best[j]) - (rs[2 + 2 * j] ? lo : best[j]);
-        if (!(width > 0)) continue;
-        for (std::size_t k = 0; k < g.residual_count; ++k) {
-          jac[k * p + j] = ((*plus)[k] - (*minus)[k]) / width;
+        const auto rs = residuals(g, around);
+        if (!rs[0]) throw std::runtime_error(g.name + ": the twin failed at the optimum");
+        std::vector<double> res = *rs[0], jac(g.residual_count * p, 0.0);
+        for (std::size_t j = 0; j < p; ++j) {
+          const double hi = std::min(best[j] + options_.covariance_step, upper[j]);
+          const double lo = std::max(best[j] - options_.covariance_step, lower[j]);
+          const auto& plus = rs[1 + 2 * j] ? rs[1 + 2 * j] : rs[0];
+          const auto& minus = rs[2 + 2 * j] ? rs[2 + 2 * j] : rs[0];
+          const double width = (rs[1 + 2 * j] ? hi : best[j]) - (rs[2 + 2 * j] ? lo : best[j]);
+          if (!(width > 0)) continue;
+          for (std::size_t k = 0; k < g.residual_count; ++k) {
+            jac[k * p + j] = ((*plus)[k] - (*minus)[k]) / width;
+          }
         }
-      }
-      const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>
-          J(jac.data(), static_cast<Eigen::Index>(g.residual_count), static_cast<Eigen::Index>(p));
-      const Eigen::Map<const Eigen::VectorXd> e(res.data(), static_cast<Eigen::Index>(res.size()));
-      const double n = static_cast<double>(res.size());
-      double rho = 0;
-      if (res.size() > 2) {
-        rho = e.head(e.size() - 1).dot(e.tail(e.size() - 1)) / std::max(e.squaredNorm(), 1e-300);
-        rho = std::clamp(rho, 0.0, 0.999);
-      }
-      const double n_eff = std::max(n * (1 - rho) / (1 + rho), static_cast<double>(p) + 1);
-      // Model adequacy: the residual's mean square against its white part
-      // (half the mean squared difference of neighbours: quantisation and
-      // sensor noise). A fit that leaves structure R times the noise (a
-      // model error or a local minimum) has its errors inflated by sqrt(R).
-      double white = 0;
-      for (Eigen::Index k = 1; k < e.size(); ++k) white += std::pow(e(k) - e(k - 1), 2);
-      white /= 2 * std::max(n - 1, 1.0);
-      const double adequacy = std::max(e.squaredNorm() / n / std::max(white, 1e-300), 1.0);
-      const double s2 = e.squaredNorm() / (n - static_cast<double>(p)) * (n / n_eff) * adequacy;
-      const Eigen::MatrixXd JtJ = J.transpose() * J;
-      const Eigen::JacobiSVD<Eigen::MatrixXd> svd(JtJ, Eigen::ComputeFullU | Eigen::ComputeFullV);
-      const Eigen::VectorXd sv = svd.singularValues();
-      Eigen::VectorXd inv = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(p));
-      for (Eigen::Index i = 0; i < sv.size(); ++i) {
-        inv(i) = sv(i) > 1e-14 * std::max(sv(0), 1e-300) ? 1 / sv(i) : INFINITY;
-      }
-      Eigen::MatrixXd cov =
-          Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(p), static_cast<Eigen::Index>(p));
-      bool singular = false;
-      for (Eigen::Index i = 0; i < sv.size(); ++i) {
-        if (!std::isfinite(inv(i))) {
-          singular = true;
-          continue;
+        const Eigen::Map<
+            const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>
+            J(jac.data(), static_cast<Eigen::Index>(g.residual_count),
+              static_cast<Eigen::Index>(p));
+        const Eigen::Map<const Eigen::VectorXd> e(res.data(),
+                                                  static_cast<Eigen::Index>(res.size()));
+        const double n = static_cast<double>(res.size());
+        double rho = 0;
+        if (res.size() > 2) {
+          rho = e.head(e.size() - 1).dot(e.tail(e.size() - 1)) / std::max(e.squaredNorm(), 1e-300);
+          rho = std::clamp(rho, 0.0, 0.999);
         }
-        cov += svd.matrixV().col(i) * inv(i) * svd.matrixV().col(i).transpose();
-      }
-      cov *= s2;
-      if (pass == 1) {
-        for (std::size_t i = 0; i < p; ++i) result.parameters[free[i]].fitted = values[free[i]];
-        break;  // the refit's values; the judgement stands
-      }
-      std::vector<std::size_t> undetermined;
-      for (std::size_t i = 0; i < p; ++i) {
-        ParameterEstimate& est = result.parameters[free[i]];
-        const auto ii = static_cast<Eigen::Index>(i);
-        est.fitted = values[free[i]];
-        const double column = J.col(ii).norm();
-        est.relative_error = column > 0 && !singular ? std::sqrt(cov(ii, ii)) : INFINITY;
-        if (singular && column > 0) {
-          // The direction without information: its parameters' share of it.
-          est.relative_error = std::sqrt(std::max(cov(ii, ii), 0.0));
+        const double n_eff = std::max(n * (1 - rho) / (1 + rho), static_cast<double>(p) + 1);
+        // Model adequacy: the residual's mean square against its white part
+        // (half the mean squared difference of neighbours: quantisation and
+        // sensor noise). A fit that leaves structure R times the noise (a
+        // model error or a local minimum) has its errors inflated by sqrt(R).
+        double white = 0;
+        for (Eigen::Index k = 1; k < e.size(); ++k) white += std::pow(e(k) - e(k - 1), 2);
+        white /= 2 * std::max(n - 1, 1.0);
+        const double adequacy = std::max(e.squaredNorm() / n / std::max(white, 1e-300), 1.0);
+        const double s2 = e.squaredNorm() / (n - static_cast<double>(p)) * (n / n_eff) * adequacy;
+        const Eigen::MatrixXd JtJ = J.transpose() * J;
+        const Eigen::JacobiSVD<Eigen::MatrixXd> svd(JtJ, Eigen::ComputeFullU | Eigen::ComputeFullV);
+        const Eigen::VectorXd sv = svd.singularValues();
+        Eigen::VectorXd inv = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(p));
+        for (Eigen::Index i = 0; i < sv.size(); ++i) {
+          inv(i) = sv(i) > 1e-14 * std::max(sv(0), 1e-300) ? 1 / sv(i) : INFINITY;
         }
+        Eigen::MatrixXd cov =
+            Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(p), static_cast<Eigen::Index>(p));
+        bool singular = false;
+        for (Eigen::Index i = 0; i < sv.size(); ++i) {
+          if (!std::isfinite(inv(i))) {
+            singular = true;
+            continue;
+          }
+          cov += svd.matrixV().col(i) * inv(i) * svd.matrixV().col(i).transpose();
+        }
+        const Eigen::MatrixXd inverse = cov;  // (J^T J)^-1: the cost's inverse curvature
+        cov *= s2;
+        // The roughness along each axis, probed at +-d, +-d/2, +-d/4 where d is
+        // where the bowl (J^T J) has risen by the optimum's own cost (at most
+        // h_c): near enough for the bowl to be a parabola, far enough to see
+        // the dips of the optimum's depth.
+        const double c0 = cost_of(res);
+        std::vector<std::vector<double>> probes;
+        std::vector<double> offsets;
         for (std::size_t j = 0; j < p; ++j) {
           const auto jj = static_cast<Eigen::Index>(j);
-          const double d = std::sqrt(cov(ii, ii) * cov(jj, jj));
-          result.correlation[free[i]][free[j]] = d > 0 ? cov(ii, jj) / d : (i == j ? 1.0 : 0.0);
+          const double d = JtJ(jj, jj) > 0
+                               ? std::min(options_.covariance_step, std::sqrt(2 * c0 / JtJ(jj, jj)))
+                               : options_.covariance_step;
+          for (const double side : kProbes) {
+            std::vector<double> xs = best;
+            xs[j] = std::clamp(xs[j] + side * d, lower[j], upper[j]);
+            offsets.push_back(xs[j] - best[j]);
+            probes.push_back(with_group(parameters_, g, xs.data()));
+          }
         }
-        est.identified = column > 0 && est.relative_error <= options_.max_relative_error;
-        // Local fits that end as good as the best (within 50 % of its cost)
-        // must agree: a cost that friction or backlash makes flat and kinked
-        // can show a steep secant where the valley is wide.
-        double spread = 0;
-        for (const auto& [fit_cost, fit_x] : fits) {
-          if (fit_cost <= 1.5 * best_cost) spread = std::max(spread, std::abs(fit_x[i] - best[i]));
+        const auto rp = residuals(g, probes);
+        std::vector<double> roughness(p);
+        for (std::size_t j = 0; j < p; ++j) {
+          const auto first = static_cast<std::ptrdiff_t>(kProbes.size() * j);
+          const auto last = first + static_cast<std::ptrdiff_t>(kProbes.size());
+          roughness[j] = cost_roughness(c0, {rp.begin() + first, rp.begin() + last},
+                                        {offsets.begin() + first, offsets.begin() + last});
         }
-        const bool disagree =
-            spread > std::max(3 * est.relative_error, options_.max_relative_error);
-        if (column == 0) {
-          est.note = "no effect on the logged positions";
-        } else if (est.identified && disagree) {
-          est.identified = false;
-          est.relative_error = std::max(est.relative_error, spread);
-          std::ostringstream why;
-          why.precision(2);
-          why << "local fits of equal cost disagree by " << 100 * spread << " %";
-          est.note = why.str();
-        } else if (!est.identified) {
-          std::size_t partner = i;
-          double strongest = 0;
+        if (pass == 1) {
+          for (std::size_t i = 0; i < p; ++i) result.parameters[free[i]].fitted = values[free[i]];
+          break;  // the refit's values; the judgement stands
+        }
+        std::vector<std::size_t> undetermined;
+        for (std::size_t i = 0; i < p; ++i) {
+          ParameterEstimate& est = result.parameters[free[i]];
+          const auto ii = static_cast<Eigen::Index>(i);
+          est.fitted = values[free[i]];
+          fitted[free[i]] = est.fitted;
+          const double column = J.col(ii).norm();
+          // The statistical error and the roughness's: an optimum that can sit
+          // in any dip of depth delta lies within sqrt(2 delta (J^T J)^-1_ii)
+          // of the bowl's centre, where the smooth cost has risen by delta.
+          const double rough = 2 * roughness[i] * inverse(ii, ii);
+          est.relative_error = column > 0 && !singular ? std::sqrt(cov(ii, ii) + rough) : INFINITY;
+          if (singular && column > 0) {
+            // The direction without information: its parameters' share of it.
+            est.relative_error = std::sqrt(std::max(cov(ii, ii), 0.0) + rough);
+          }
           for (std::size_t j = 0; j < p; ++j) {
-            const double c = std::abs(result.correlation[free[i]][free[j]]);
-            if (j != i && c > strongest) {
-              strongest = c;
-              partner = j;
+            const auto jj = static_cast<Eigen::Index>(j);
+            const double d = std::sqrt(cov(ii, ii) * cov(jj, jj));
+            result.correlation[free[i]][free[j]] = d > 0 ? cov(ii, jj) / d : (i == j ? 1.0 : 0.0);
+          }
+          est.identified = column > 0 && est.relative_error <= options_.max_relative_error;
+          // Local fits that end as good as the best (within 50 % of its cost)
+          // must agree: a cost that friction or backlash makes flat and kinked
+          // can show a steep secant where the valley is wide.
+          double spread = 0;
+          for (const auto& [fit_cost, fit_x] : fits) {
+            if (fit_cost <= 1.5 * best_cost)
+              spread = std::max(spread, std::abs(fit_x[i] - best[i]));
+          }
+          const bool disagree =
+              spread > std::max(3 * est.relative_error, options_.max_relative_error);
+          if (column == 0) {
+            est.note = "no effect on the logged positions";
+          } else if (est.identified && disagree) {
+            est.identified = false;
+            est.relative_error = std::max(est.relative_error, spread);
+            std::ostringstream why;
+            why.precision(2);
+            why << "local fits of equal cost disagree by " << 100 * spread << " %";
+            est.note = why.str();
+          } else if (!est.identified) {
+            std::size_t partner = i;
+            double strongest = 0;
+            for (std::size_t j = 0; j < p; ++j) {
+              const double c = std::abs(result.correlation[free[i]][free[j]]);
+              if (j != i && c > strongest) {
+                strongest = c;
+                partner = j;
+              }
             }
+            std::ostringstream why;
+            why.precision(2);
+            why << "relative error " << est.relative_error << " > " << options_.max_relative_error;
+            if (partner != i && strongest > 0.9) {
+              why << "; correlated with " << parameters_[free[partner]].name << " (" << strongest
+                  << ")";
+            }
+            est.note = why.str();
+          } else if (best[i] <= lower[i] + 1e-6 || best[i] >= upper[i] - 1e-6) {
+            // The optimum is outside the box: the error says nothing about it.
+            est.identified = false;
+            est.note = "at its bound " + exact_number(est.fitted) + " (widen the bounds)";
+          } else {
+            est.note.clear();
           }
-          std::ostringstream why;
-          why.precision(2);
-          why << "relative error " << est.relative_error << " > " << options_.max_relative_error;
-          if (partner != i && strongest > 0.9) {
-            why << "; correlated with " << parameters_[free[partner]].name << " (" << strongest
-                << ")";
-          }
-          est.note = why.str();
-        } else if (best[i] <= lower[i] + 1e-6 || best[i] >= upper[i] - 1e-6) {
-          // The optimum is outside the box: the error says nothing about it.
-          est.identified = false;
-          est.note = "at its bound " + exact_number(est.fitted) + " (widen the bounds)";
-        } else {
-          est.note.clear();
+          if (!est.identified) undetermined.push_back(free[i]);
         }
-        if (!est.identified) undetermined.push_back(free[i]);
+        say(prefix + g.name + ": residual " + exact_number(std::sqrt(adequacy)) +
+            " x its white part; lag-1 correlation " + exact_number(rho));
+        if (undetermined.empty()) break;
+        // The undetermined go back to their priors; the rest are refitted.
+        for (std::size_t i : undetermined) {
+          values[i] = parameters_[i].prior;
+          say(prefix + g.name + ": " + parameters_[i].name + " is not determined by the logs (" +
+              result.parameters[i].note + "); it keeps its prior");
+          free.erase(std::find(free.begin(), free.end(), i));
+        }
       }
-      say(g.name + ": residual " + exact_number(std::sqrt(adequacy)) +
-          " x its white part; lag-1 correlation " + exact_number(rho));
-      if (undetermined.empty()) break;
-      // The undetermined go back to their priors; the rest are refitted.
-      for (std::size_t i : undetermined) {
-        values[i] = parameters_[i].prior;
-        say(g.name + ": " + parameters_[i].name + " is not determined by the logs (" +
-            result.parameters[i].note + "); it keeps its prior");
-        free.erase(std::find(free.begin(), free.end(), i));
-      }
+      for (std::size_t i : g.free) result.parameters[i].value = values[i];
+      say(prefix + g.name + ": done");
     }
-    for (std::size_t i : g.free) result.parameters[i].value = values[i];
-    say(g.name + ": done");
   }
   for (std::size_t i = 0; i < parameters_.size(); ++i) {
     ParameterEstimate& est = result.parameters[i];

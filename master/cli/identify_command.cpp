@@ -95,8 +95,10 @@ int identify_command(const IdentifyArguments& args) {
   if (args.presearch) options.presearch = *args.presearch;
   if (args.starts) options.starts = *args.starts;
   if (args.iterations) options.max_iterations = *args.iterations;
+  if (args.sweeps) options.sweeps = *args.sweeps;
   if (args.max_relative_error) options.max_relative_error = *args.max_relative_error;
   if (args.robust_scale) options.robust_scale = *args.robust_scale;
+  if (args.horizon) options.horizon_s = *args.horizon;
   if (args.step) options.step = *args.step;
   if (args.seed) options.seed = *args.seed;
   if (cluster.root()) {

@@ -21,8 +21,10 @@ struct IdentifyArguments {
   std::optional<int> presearch;
   std::optional<int> starts;
   std::optional<int> iterations;
+  std::optional<int> sweeps;
   std::optional<double> max_relative_error;
   std::optional<double> robust_scale;
+  std::optional<double> horizon;
   std::optional<double> step;
   std::optional<unsigned> seed;
   std::string output_dir = "results/identify";

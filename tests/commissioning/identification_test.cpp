@@ -260,21 +260,22 @@ TEST(Identification, RecoversTheHiddenSpeedAndFlagsWhatTheLogCannotTell) {
   // The speed: identified, to what the log can tell: a speed over a stroke
   // read by a 1e-4 rad encoder is known to about a count over the stroke
   // (the 2e-4 rad of white noise averages out over the samples); three of
-  // those. (Not its reported standard error: on this log that is several
-  // times smaller than the error.)
+  // those.
   const ms::CsvTable logged = ms::read_csv(fit_log);
   const auto& q = logged.column("plant.q.luff");
   const double stroke =
       *std::max_element(q.begin(), q.end()) - *std::min_element(q.begin(), q.end());
   EXPECT_TRUE(r.parameters[0].identified) << r.parameters[0].note;
   EXPECT_LE(std::abs(std::log(r.parameters[0].value / truth[0])), 3 * 1e-4 / stroke) << stroke;
-  // Honesty: whatever is called identified is within 3 sigma (or 1 %) of the
-  // truth; whatever is not keeps its prior.
+  // Honesty: whatever is called identified is within 3 sigma of the truth
+  // (sigma with the cost's roughness: without it, stiffness and friction
+  // came out 10 sigma off), and within the 5 % a user asks for; whatever is
+  // not keeps its prior.
   for (std::size_t i = 0; i < r.parameters.size(); ++i) {
     const auto& p = r.parameters[i];
     if (p.identified) {
-      EXPECT_LE(std::abs(std::log(p.value / truth[i])), std::max(3 * p.relative_error, 0.01))
-          << names[i];
+      EXPECT_LE(std::abs(std::log(p.value / truth[i])), 3 * p.relative_error) << names[i];
+      EXPECT_LE(std::abs(std::log(p.value / truth[i])), 0.05) << names[i];
     } else {
       EXPECT_EQ(p.value, p.parameter.prior) << names[i];
     }

@@ -59,6 +59,9 @@ struct IdentificationOptions {
   int presearch = 32;       ///< seeded samples of the box (with the prior) before the local fits
   int starts = 2;           ///< local fits from the best samples
   int max_iterations = 30;  ///< Ceres iterations per local fit
+  /// Sweeps over the per-axis groups: the second refits each axis with the
+  /// others at their identified values (the axes couple through the twin).
+  int sweeps = 2;
   double step = 3e-2;  ///< finite-difference step in ln(parameter): a secant over friction's kinks
   /// Half-width in ln(parameter) of the central secant the standard errors
   /// come from (wider than `step`: the valley, not a kink).
@@ -66,6 +69,12 @@ struct IdentificationOptions {
   double max_relative_error =
       0.05;                 ///< 1-sigma relative standard error to call a parameter identified
   double robust_scale = 0;  ///< Huber threshold on error / range; 0 = plain least squares
+  /// The cost compares the replay's drift over this horizon, e(t) - e(t - W),
+  /// instead of its absolute error: replayed open loop, an integrating
+  /// actuator keeps every offset for good, and where the offset comes from
+  /// a stick-slip sequence it jumps with the friction's last digits
+  /// (docs/identification.md). 0 = absolute positions.
+  double horizon_s = 1.0;
   std::uint64_t seed = 1;
   std::function<void(const std::string&)> progress;  ///< one line per stage (may be empty)
 };
