@@ -5,8 +5,12 @@
 #      runs through telehandler_can.fmu over `telecosim vbus` to `telecosim ecu`,
 #      whose twin loads a parameter file the rest of the workflow never reads
 #      (default examples/identification/virtual_machine.yaml; give another as
-#      the first argument). The virtual ECU carries no panel, so the excitations'
-#      pick-up events are dropped.
+#      the first argument). Without the excitations' panel: with it swinging
+#      on the hook every axis's fit sees the others' errors through the sway
+#      (docs/identification.md); `COMMISSION_PAYLOAD=1` hooks it on the
+#      virtual machine (`ecu --payload`, machine time = the master's) and
+#      keeps the scenario's event, which writes the mass into the log as a
+#      machine's load-moment indicator would.
 #   2. identify: the valve flow, stiffness and Coulomb friction of every axis
 #      from those CAN logs, starting from the default twin.
 #   3. tune: the FOPID-P gains on the identified twin (a short search).
@@ -39,11 +43,19 @@ for axis in "${axes[@]}"; do
   "$cli" vbus "$bus" &
   pids=($!)
   for _ in $(seq 100); do [ -S "$bus" ] && break; sleep 0.1; done
-  "$cli" ecu --bus "unix:$bus" --parameters "$machine" &
+  payload=
+  drop_events=('-e' '/^events:/,/^record:/{/^record:/!d}')
+  if [ "${COMMISSION_PAYLOAD:-0}" = 1 ]; then
+    # The scenario's payload events as TIME:KG,... for the machine's crew.
+    payload=$(sed -n 's/.*time_s: *\([0-9.e+-]*\), *set: *plant\.payload_mass_kg, *value: *\([0-9.e+-]*\).*/\1:\2/p' \
+      "examples/identification/$axis.yaml" | paste -sd, -)
+    drop_events=()
+  fi
+  "$cli" ecu --bus "unix:$bus" --parameters "$machine" --payload "$payload" &
   pids+=($!)
   hil=examples/identification/.hil_$axis.yaml
   sed -e "s|    fmu: ../../build/default/fmus/telehandler_twin.fmu|    fmu: ../../build/default/fmus/telehandler_can.fmu\n    parameters: {bus: \"unix:$bus\", lockstep: true, command_period_s: 0.01}|" \
-      -e '/^events:/,/^record:/{/^record:/!d}' "examples/identification/$axis.yaml" > "$hil"
+      "${drop_events[@]}" "examples/identification/$axis.yaml" > "$hil"
   "$cli" run "$hil" --output "$out/logs/$axis.csv"
   cleanup
   pids=()
@@ -54,7 +66,7 @@ done
 twin=$root/$out/identify/twin_identified.yaml
 
 "$cli" tune examples/step_response.yaml --algorithm fopid_p --set "plant.parameter_file=$twin" \
-  --trials 2 --population 8 --generations 8 --local-evaluations 30 --held-out 4 \
+  --trials 4 --population 16 --generations 20 --local-evaluations 60 --held-out 4 \
   --output-dir "$out/tune" --gains-out "$root/$out/tune/gains.yaml"
 
 "$cli" compare examples/step_response.yaml --set "plant.parameter_file=$machine" \

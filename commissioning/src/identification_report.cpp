@@ -46,8 +46,9 @@ std::string identification_report(const Identifier& identifier, const Identifica
 
   out << "\n## Parameters\n\n";
   out << "Standard errors (1σ, of ln θ: about relative) from the Jacobian at the optimum, the "
-         "residual variance inflated for its autocorrelation. A parameter the logs do not "
-         "determine keeps its prior.\n\n";
+         "residual variance inflated for its autocorrelation, plus how far the optimum can sit "
+         "from the bowl's bottom in a cost that friction makes rough. A parameter the logs do "
+         "not determine keeps its prior.\n\n";
   out << "| parameter | key | prior | identified | ±1σ | bounds | status |\n"
          "|---|---|---:|---:|---:|---|---|\n";
   for (const ParameterEstimate& p : result.parameters) {

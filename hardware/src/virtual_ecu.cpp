@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace telecosim::hardware {
 namespace {
@@ -58,7 +59,8 @@ void VirtualEcu::apply(const Command& c) {
   if (c.stop || !c.enable) {
     enabled_ = false;
   } else if (!enabled_ && at_rest) {
-    enabled_ = true;  // enabling never starts a motion
+    enabled_ = true;                                   // enabling never starts a motion
+    if (!first_enabled_) first_enabled_ = steps_ + 1;  // this cycle's step is still at rest
   }
   drive_ = enabled_ ? c.drive : std::array<std::int8_t, kAxisCount>{};
 }
@@ -96,6 +98,44 @@ std::vector<CanMessage> VirtualEcu::receive(const CanMessage& m) {
   return {};
 }
 
+std::optional<double> VirtualEcu::time_since_enabled_s() const {
+  if (!first_enabled_ || steps_ < *first_enabled_) return std::nullopt;
+  return static_cast<double>(steps_ - *first_enabled_) * config_.step_s;
+}
+
+std::vector<PayloadChange> parse_payload_schedule(const std::string& text) {
+  std::vector<PayloadChange> out;
+  if (text.empty()) return out;
+  std::size_t begin = 0;
+  while (begin <= text.size()) {
+    const std::size_t end = std::min(text.find(',', begin), text.size());
+    const std::string entry = text.substr(begin, end - begin);
+    const std::size_t colon = entry.find(':');
+    PayloadChange change;
+    std::size_t used_t = 0, used_m = 0;
+    try {
+      if (colon == std::string::npos) throw std::invalid_argument("no ':'");
+      change.time_s = std::stod(entry.substr(0, colon), &used_t);
+      change.mass_kg = std::stod(entry.substr(colon + 1), &used_m);
+    } catch (const std::exception&) {
+      used_t = 0;
+    }
+    if (colon == std::string::npos || used_t != colon || used_m != entry.size() - colon - 1 ||
+        !std::isfinite(change.time_s) || !std::isfinite(change.mass_kg)) {
+      throw std::invalid_argument("--payload entry '" + entry + "': expected TIME_S:MASS_KG");
+    }
+    if (change.time_s < 0 || change.mass_kg < 0) {
+      throw std::invalid_argument("--payload entry '" + entry + "': time and mass must be >= 0");
+    }
+    if (!out.empty() && change.time_s <= out.back().time_s) {
+      throw std::invalid_argument("--payload entry '" + entry + "': times must increase");
+    }
+    out.push_back(change);
+    begin = end + 1;
+  }
+  return out;
+}
+
 std::vector<CanMessage> VirtualEcu::step() {
   since_command_s_ += config_.step_s;
   if (since_command_s_ > config_.command_timeout_s) {
@@ -103,7 +143,17 @@ std::vector<CanMessage> VirtualEcu::step() {
     drive_ = {};
   }
   for (std::size_t a = 0; a < kAxisCount; ++a) twin_->set_command(a, drive_fraction(drive_[a]));
+  // The crew's payload changes due by this step's start (half a step's
+  // tolerance: the times are sums of step_s).
+  if (const auto t = time_since_enabled_s()) {
+    for (; next_payload_ < config_.payload.size() &&
+           config_.payload[next_payload_].time_s <= *t + 0.5 * config_.step_s;
+         ++next_payload_) {
+      twin_->set_payload(config_.payload[next_payload_].mass_kg);
+    }
+  }
   twin_->advance(std::lround(config_.step_s / twin_->parameters().physics_step_s));
+  ++steps_;
 
   Status s;
   s.state = twin_->fault() ? MachineState::kFault

@@ -72,13 +72,14 @@ int view_runs(const std::vector<std::string>& results, std::string output, const
 /// `telecosim ecu`: serve the virtual ECU on a bus until Ctrl-C or until the
 /// bus goes away.
 int run_ecu(const std::string& bus, const std::string& urdf, const std::string& parameters,
-            double step_s, bool real_time) {
+            double step_s, bool real_time, const std::string& payload) {
   namespace hw = telecosim::hardware;
   if (bus.rfind("unix:", 0) != 0) {
     throw std::invalid_argument("--bus '" + bus + "': the virtual ECU serves unix:PATH buses");
   }
   hw::VirtualEcuConfig config;
   config.step_s = step_s;
+  config.payload = hw::parse_payload_schedule(payload);
   hw::VirtualEcu ecu(hw::load_twin(urdf, parameters, {0.0, 0.3, 2.0, -0.3, 0.0, 0.0, 1.0}), config);
   hw::CanChannel channel = hw::CanChannel::connect_unix(bus.substr(5));
   stop_on_signals();
@@ -486,10 +487,16 @@ int main(int argc, char** argv) {
   id_cmd->add_option("--presearch", id_args.presearch, "samples of the bounds box (default 32)");
   id_cmd->add_option("--starts", id_args.starts, "local fits from the best samples (default 2)");
   id_cmd->add_option("--iterations", id_args.iterations, "Ceres iterations per fit (default 30)");
+  id_cmd->add_option("--sweeps", id_args.sweeps,
+                     "sweeps over the axes, each refitting an axis with the others at their "
+                     "identified values (default 2)");
   id_cmd->add_option("--max-relative-error", id_args.max_relative_error,
                      "1-sigma relative error to call a parameter identified (default 0.05)");
   id_cmd->add_option("--robust-scale", id_args.robust_scale,
                      "Huber threshold on error / range (default 0: least squares)");
+  id_cmd->add_option("--horizon", id_args.horizon,
+                     "fit the replay's drift over this many seconds (default 1; 0: absolute "
+                     "positions)");
   id_cmd->add_option("--step", id_args.step,
                      "finite-difference step in ln(parameter) (default 0.03)");
   id_cmd->add_option("--seed", id_args.seed, "pre-search seed (default 1)");
@@ -538,6 +545,7 @@ int main(int argc, char** argv) {
   std::string ecu_parameters = TELECOSIM_PLANT_RESOURCES "/telehandler.yaml";
   double ecu_step_s = 0.01;
   bool ecu_real_time = false;
+  std::string ecu_payload;
   auto* ecu_cmd = app.add_subcommand(
       "ecu", "the virtual telehandler ECU: the twin behind the CAN protocol (lockstep on SYNC)");
   ecu_cmd->add_option("--bus", ecu_bus, "unix:PATH of a telecosim vbus")->required();
@@ -545,6 +553,9 @@ int main(int argc, char** argv) {
   ecu_cmd->add_option("--parameters", ecu_parameters, "axis parameters (YAML)");
   ecu_cmd->add_option("--step", ecu_step_s, "machine time per SYNC (or per real-time tick) [s]");
   ecu_cmd->add_flag("--real-time", ecu_real_time, "step on the wall clock instead of on SYNC");
+  ecu_cmd->add_option("--payload", ecu_payload,
+                      "loads the crew hooks on: TIME_S:MASS_KG,... in machine time from the step "
+                      "after enabling (in lockstep: the master's time)");
 
   std::vector<std::string> view_results;
   std::string view_output, view_title;
@@ -605,7 +616,8 @@ int main(int argc, char** argv) {
     if (*view_cmd) {
       return view_runs(view_results, view_output, view_urdf, view_parameters, view_title);
     }
-    if (*ecu_cmd) return run_ecu(ecu_bus, ecu_urdf, ecu_parameters, ecu_step_s, ecu_real_time);
+    if (*ecu_cmd)
+      return run_ecu(ecu_bus, ecu_urdf, ecu_parameters, ecu_step_s, ecu_real_time, ecu_payload);
     if (*compare_cmd) {
       std::vector<fs::path> files(compare_configs.begin(), compare_configs.end());
       std::vector<Variant> variants;

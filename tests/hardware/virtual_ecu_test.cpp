@@ -24,6 +24,8 @@ std::unique_ptr<plant::Twin> make_twin(double basket = 0.0) {
 /// One host cycle of 10 ms in lockstep: commands, then SYNC, then feedback.
 struct Rig {
   explicit Rig(double basket = 0.0) : ecu(make_twin(basket), ecu_config) {}
+  explicit Rig(VirtualEcuConfig config)
+      : ecu_config(std::move(config)), ecu(make_twin(), ecu_config) {}
   VirtualEcuConfig ecu_config;
   VirtualEcu ecu;
   TelehandlerHost host{TelehandlerHostConfig{}};
@@ -119,6 +121,64 @@ TEST(VirtualEcu, TheBasketReadsWhereItStandsAnywhereInItsRangeAndAcrossTheTurn) 
     }
     EXPECT_LT(lowest, -0.04) << direction;  // it crossed 0 rad, where raw wraps 4095 <-> 0
     EXPECT_GT(highest, 0.04) << direction;
+  }
+}
+
+TEST(VirtualEcu, APanelHookedAtTLoadsTheMachineFromTheStepThatStartsAtT) {
+  // The host's bring-up as telehandler_can.fmu does it: feedback, then
+  // enable and cycle until the gateway confirms; the master's t = 0 is the
+  // next cycle. The crew hooks 1000 kg at t = 0.5 s and takes it off at 0.8 s.
+  VirtualEcuConfig config;
+  config.payload = {{0.5, 1000.0}, {0.8, 0.0}};
+  Rig rig(config);
+  rig.deliver(rig.ecu.boot());
+  int cycles = 0;
+  for (; cycles < 10; ++cycles) rig.cycle();
+  ASSERT_TRUE(rig.gateway.request_enable(true));
+  EXPECT_FALSE(rig.ecu.time_since_enabled_s());
+  for (; !rig.gateway.enable_confirmed() && cycles < 20; ++cycles) rig.cycle();
+  ASSERT_TRUE(rig.gateway.enable_confirmed());
+  EXPECT_EQ(rig.ecu.time_since_enabled_s(), 0.0);
+  // The twin with the master's events: a payload set at t_k acts on the
+  // step [t_k, t_k+1]; once with the events a step early, as a check that
+  // the comparison sees one step.
+  auto on_time = make_twin(), early = make_twin();
+  for (auto* t : {on_time.get(), early.get()}) t->advance(5 * cycles);
+  double early_difference = 0;
+  for (int n = 0; n < 100; ++n) {
+    if (n == 50) on_time->set_payload(1000.0);
+    if (n == 80) on_time->set_payload(0.0);
+    if (n == 49) early->set_payload(1000.0);
+    if (n == 79) early->set_payload(0.0);
+    rig.cycle();
+    on_time->advance(5);
+    early->advance(5);
+    for (std::size_t a = 0; a < kAxisCount; ++a) {
+      ASSERT_EQ(rig.ecu.twin().axis_position(a), on_time->axis_position(a)) << a << " n " << n;
+      early_difference = std::max(
+          early_difference, std::abs(rig.ecu.twin().axis_position(a) - early->axis_position(a)));
+    }
+  }
+  EXPECT_GT(early_difference, 1e-7);  // the panel's weight moves the machine within a step
+  EXPECT_NEAR(*rig.ecu.time_since_enabled_s(), 1.0, 1e-12);
+}
+
+TEST(VirtualEcu, PayloadSchedulesAreParsedOrNamed) {
+  const auto s = parse_payload_schedule("47:1000,94.5:0");
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_EQ(s[0].time_s, 47.0);
+  EXPECT_EQ(s[0].mass_kg, 1000.0);
+  EXPECT_EQ(s[1].time_s, 94.5);
+  EXPECT_EQ(s[1].mass_kg, 0.0);
+  EXPECT_TRUE(parse_payload_schedule("").empty());
+  for (const char* bad : {"47", "47:", ":1000", "47:1000,", "a:1", "1:2x", "-1:5", "1:-5",
+                          "5:1,5:2", "5:1,4:2", "nan:1", "1:inf"}) {
+    try {
+      (void)parse_payload_schedule(bad);
+      ADD_FAILURE() << bad;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("--payload entry"), std::string::npos) << e.what();
+    }
   }
 }
 

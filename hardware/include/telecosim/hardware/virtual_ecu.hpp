@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "telecosim/hardware/canopen_encoder.hpp"
@@ -28,12 +29,22 @@
 
 namespace telecosim::hardware {
 
+/// A load the virtual machine's crew hooks on (or takes off) at `time_s`
+/// of machine time, counted from the step after the machine was first
+/// enabled: in lockstep that is the master's t = 0, so a scenario's
+/// payload event at T and a change here at T act on the same step.
+struct PayloadChange {
+  double time_s = 0;
+  double mass_kg = 0;
+};
+
 struct VirtualEcuConfig {
   Addresses addresses;
   double step_s = 0.01;
   double command_timeout_s = 0.1;
-  EncoderConfig basket;  ///< node 0x11, single-turn
-  EncoderConfig winch;   ///< node 0x12, multi-turn
+  std::vector<PayloadChange> payload;  ///< in time order
+  EncoderConfig basket;                ///< node 0x11, single-turn
+  EncoderConfig winch;                 ///< node 0x12, multi-turn
   VirtualEcuConfig();
 };
 
@@ -61,6 +72,8 @@ class VirtualEcu {
   [[nodiscard]] const plant::Twin& twin() const { return *twin_; }
   [[nodiscard]] long rejected_frames() const { return rejected_; }
   [[nodiscard]] long stale_cycles() const { return stale_; }
+  /// Machine time since the step after the first enabling (none before).
+  [[nodiscard]] std::optional<double> time_since_enabled_s() const;
 
  private:
   void apply(const Command& command);
@@ -77,6 +90,13 @@ class VirtualEcu {
   std::array<bool, 2> encoder_operational_{};
   long rejected_ = 0;
   long stale_ = 0;
+  long steps_ = 0;                     ///< steps taken
+  std::optional<long> first_enabled_;  ///< the first step after enabling
+  std::size_t next_payload_ = 0;       ///< the next change of config_.payload
 };
+
+/// Parse `telecosim ecu --payload`: TIME:KG[,TIME:KG...] in increasing time,
+/// masses >= 0. @throws std::invalid_argument naming the entry at fault.
+[[nodiscard]] std::vector<PayloadChange> parse_payload_schedule(const std::string& text);
 
 }  // namespace telecosim::hardware
