@@ -132,11 +132,12 @@ telecosim_add_test(conformance_test
 
 telecosim_add_test(hil_test
   SOURCES hardware/hil_test.cpp
-  LINK_LIBRARIES telecosim::master telecosim::hardware
+  LINK_LIBRARIES telecosim::master telecosim::hardware telecosim::commissioning
   FMUS telehandler_can telehandler_twin joint_controller reference first_order_lag)
 add_dependencies(hil_test telecosim)
 target_compile_definitions(hil_test PRIVATE TELECOSIM_EXECUTABLE="$<TARGET_FILE:telecosim>"
   TELECOSIM_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+  TELECOSIM_TELEHANDLER_PARAMETERS="${PROJECT_SOURCE_DIR}/plant/resources/telehandler.yaml"
   TELECOSIM_SOCKETCAND_PEER="${CMAKE_CURRENT_SOURCE_DIR}/hardware/socketcand_peer.py")
 
 telecosim_add_test(identification_test

@@ -25,6 +25,7 @@
 #include <thread>
 
 #include "../master/master_test_util.hpp"
+#include "telecosim/commissioning/identification.hpp"
 #include "telecosim/fmu_import/error.hpp"
 #include "telecosim/fmu_import/instance.hpp"
 #include "telecosim/fmu_import/model_description.hpp"
@@ -298,6 +299,76 @@ TEST(HardwareInTheLoop, StepScenarioMatchesTheTwinWithinTheProtocolResolution) {
   // And the machine really followed the step (0.2 rad on the slew).
   // (stiction leaves both about 0.03 rad short).
   EXPECT_GT(h.column("plant.q.slew").back(), 0.15);
+}
+
+TEST(HardwareInTheLoop, IdentifyRecoversTheHiddenMachineFromItsCanLog) {
+  // The commissioning workflow's first two steps on one axis
+  // (scripts/commission.sh does all seven): the crane's excitation through
+  // telehandler_can.fmu to an ECU whose twin loads the hidden
+  // virtual_machine.yaml (every axis's valve flow, stiffness and Coulomb
+  // friction moved by 15-30 %), then identify from that CAN log and the
+  // default twin. Under the sanitizers: the speed from the first 8 s.
+  namespace cm = telecosim::commissioning;
+  const bool short_run = std::getenv("TELECOSIM_SHORT_TESTS") != nullptr;
+  const std::string hidden =
+      std::string(TELECOSIM_EXAMPLES_DIR) + "/identification/virtual_machine.yaml";
+  TempDir dir("identify");
+  const std::string bus = (dir.path() / "bus.sock").string();
+  Process bus_process = vbus(bus);
+  Process ecu({TELECOSIM_EXECUTABLE, "ecu", "--bus", "unix:" + bus, "--parameters", hidden},
+              "/dev/null", "virtual ECU on");
+  std::string s = example("identification/crane.yaml");
+  auto replace = [&](const std::string& from, const std::string& to) {
+    const std::size_t at = s.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    s.replace(at, from.size(), to);
+  };
+  const std::string fmus = std::filesystem::path(TELECOSIM_TELEHANDLER_CAN_FMU).parent_path();
+  for (std::size_t at; (at = s.find("../../build/default/fmus")) != std::string::npos;)
+    s.replace(at, 24, fmus);
+  replace("telehandler_twin.fmu", "telehandler_can.fmu\n    parameters: {bus: \"unix:" + bus +
+                                      "\", lockstep: true, command_period_s: 0.01, "
+                                      "response_timeout_s: 0.5}");
+  const std::string examples = std::string(TELECOSIM_EXAMPLES_DIR) + "/identification/";
+  replace("trajectory_file: crane_trajectory.yaml",
+          "trajectory_file: " + examples + "crane_trajectory.yaml");
+  replace("gains_file: gains.yaml", "gains_file: " + examples + "gains.yaml");
+  replace("../../results/identification/crane.csv", (dir.path() / "crane.csv").string());
+  if (short_run) replace("stop_time_s: 94", "stop_time_s: 8");
+  // The virtual machine carries no panel here (as in commission.sh).
+  const std::size_t events = s.find("events:"), record = s.find("record:");
+  ASSERT_LT(events, record);
+  s.erase(events, record - events);
+  const std::string log = (dir.path() / "run.log").string();
+  Process run({TELECOSIM_EXECUTABLE, "run", dir.write("crane_can.yaml", s).string()}, log);
+  ASSERT_EQ(run.wait(), 0) << std::ifstream(log).rdbuf();
+
+  const cm::TwinParameterFile base(TELECOSIM_TELEHANDLER_PARAMETERS);
+  const std::string spec =
+      short_run ? "crane.valve_flow" : "crane.valve_flow,crane.stiffness,crane.coulomb_friction";
+  // The hidden values: the same names read from the machine's file.
+  const auto truth = cm::TwinParameterFile(hidden).parse_spec(spec);
+  cm::IdentificationOptions options;
+  options.twin_fmu = TELECOSIM_TELEHANDLER_TWIN_FMU;
+  options.jobs = 2;
+  options.presearch = short_run ? 0 : 32;
+  options.starts = short_run ? 1 : 2;
+  options.max_iterations = short_run ? 5 : 30;
+  cm::Identifier identifier(base, base.parse_spec(spec),
+                            {cm::read_machine_log(dir.path() / "crane.csv")}, {}, options);
+  const cm::IdentificationResult r = identifier.run();
+  ASSERT_EQ(r.parameters.size(), truth.size());
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    const auto& p = r.parameters[i];
+    ASSERT_EQ(p.parameter.name, truth[i].name);
+    ASSERT_NE(truth[i].prior, p.parameter.prior) << p.parameter.name << " is not hidden";
+    // Every one identified (docs/identification.md), each within 3 sigma
+    // of the machine's value and within the 5 % a user asks for.
+    EXPECT_TRUE(p.identified) << p.parameter.name << ": " << p.note;
+    const double error = std::abs(std::log(p.value / truth[i].prior));
+    EXPECT_LE(error, 3 * p.relative_error) << p.parameter.name;
+    EXPECT_LE(error, 0.05) << p.parameter.name;
+  }
 }
 
 TEST(HardwareInTheLoop, APausedEcuStallsTheLockstepRunWithoutChangingIt) {
