@@ -376,16 +376,16 @@ double cost_of(const std::vector<double>& r) {
   return 0.5 * std::inner_product(r.begin(), r.end(), r.begin(), 0.0);
 }
 
-/// How far the cost along one parameter's axis departs from a smooth bowl:
-/// the rms residual of a least-squares cubic (a bowl steeper on one side)
-/// through the cost `c0` at the optimum and the costs at `offsets` from it
-/// (a failed replay left out; 0 where fewer than six points remain). Stick-slip makes the
-/// replay's cost rough on a scale far below the valley's width: an
-/// optimiser stops in any dip of that depth, an uncertainty of the optimum
-/// that the residual's statistics do not see.
 /// Where the roughness is probed, in units of the probe distance.
 constexpr std::array<double, 6> kProbes{1.0, -1.0, 0.5, -0.5, 0.25, -0.25};
 
+/// How far the cost along one parameter's axis departs from a smooth bowl:
+/// the rms residual of a least-squares cubic (a bowl steeper on one side)
+/// through the cost `c0` at the optimum and the costs at `offsets` from it
+/// (a failed replay left out; 0 where fewer than six points remain).
+/// Stick-slip makes the replay's cost rough on a scale far below the
+/// valley's width: an optimiser stops in any dip of that depth, an
+/// uncertainty of the optimum that the residual's statistics do not see.
 double cost_roughness(double c0, const std::vector<std::optional<std::vector<double>>>& probes,
                       const std::vector<double>& offsets) {
   std::vector<std::pair<double, double>> points{{0.0, c0}};
