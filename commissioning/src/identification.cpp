@@ -576,6 +576,10 @@ IdentificationResult Identifier::run() {
         }
         for (std::size_t i = 0; i < p; ++i)
           values[free[i]] = parameters_[free[i]].prior * std::exp(best[i]);
+        if (pass == 1) {
+          for (std::size_t i = 0; i < p; ++i) result.parameters[free[i]].fitted = values[free[i]];
+          break;  // the refit's values; the judgement stands, no errors needed
+        }
 
         // Jacobian at the optimum: covariance s^2 (J^T J)^-1, s^2 from the
         // residuals with their lag-1 autocorrelation (model error is not white).
@@ -672,10 +676,6 @@ IdentificationResult Identifier::run() {
           const auto last = first + static_cast<std::ptrdiff_t>(kProbes.size());
           roughness[j] = cost_roughness(c0, {rp.begin() + first, rp.begin() + last},
                                         {offsets.begin() + first, offsets.begin() + last});
-        }
-        if (pass == 1) {
-          for (std::size_t i = 0; i < p; ++i) result.parameters[free[i]].fitted = values[free[i]];
-          break;  // the refit's values; the judgement stands
         }
         std::vector<std::size_t> undetermined;
         for (std::size_t i = 0; i < p; ++i) {

@@ -123,15 +123,20 @@ std::string example(const std::string& file) {
   return text.str();
 }
 
+/// Replace the first `from` in `s` (a test failure if there is none).
+void replace_first(std::string& s, const std::string& from, const std::string& to) {
+  const std::size_t at = s.find(from);
+  ASSERT_NE(at, std::string::npos) << from;
+  s.replace(at, from.size(), to);
+}
+
 /// examples/step_response.yaml (or, on a bus, examples/hil_step_response.yaml)
 /// with this build's FMUs, absolute gains and a private results file.
 std::string scenario(const TempDir& dir, const std::string& name, const std::string& bus,
                      double stop_time_s) {
   std::string s = example(bus.empty() ? "step_response.yaml" : "hil_step_response.yaml");
   auto replace = [&](const std::string& from, const std::string& to) {
-    const std::size_t at = s.find(from);
-    ASSERT_NE(at, std::string::npos) << from;
-    s.replace(at, from.size(), to);
+    replace_first(s, from, to);
   };
   const std::string fmus = std::filesystem::path(TELECOSIM_TELEHANDLER_CAN_FMU).parent_path();
   for (std::size_t at; (at = s.find("../build/default/fmus")) != std::string::npos;)
@@ -319,9 +324,7 @@ TEST(HardwareInTheLoop, IdentifyRecoversTheHiddenMachineFromItsCanLog) {
               "/dev/null", "virtual ECU on");
   std::string s = example("identification/crane.yaml");
   auto replace = [&](const std::string& from, const std::string& to) {
-    const std::size_t at = s.find(from);
-    ASSERT_NE(at, std::string::npos) << from;
-    s.replace(at, from.size(), to);
+    replace_first(s, from, to);
   };
   const std::string fmus = std::filesystem::path(TELECOSIM_TELEHANDLER_CAN_FMU).parent_path();
   for (std::size_t at; (at = s.find("../../build/default/fmus")) != std::string::npos;)
