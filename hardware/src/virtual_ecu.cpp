@@ -104,34 +104,38 @@ std::optional<double> VirtualEcu::time_since_enabled_s() const {
 }
 
 std::vector<PayloadChange> parse_payload_schedule(const std::string& text) {
+  // The whole of `field` as a finite number, or nothing.
+  auto number = [](const std::string& field) -> std::optional<double> {
+    std::size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(field, &used);
+    } catch (const std::exception&) {
+      return std::nullopt;
+    }
+    if (used != field.size() || !std::isfinite(v)) return std::nullopt;
+    return v;
+  };
   std::vector<PayloadChange> out;
   if (text.empty()) return out;
-  std::size_t begin = 0;
-  while (begin <= text.size()) {
+  for (std::size_t begin = 0; begin <= text.size();) {
     const std::size_t end = std::min(text.find(',', begin), text.size());
     const std::string entry = text.substr(begin, end - begin);
+    begin = end + 1;
     const std::size_t colon = entry.find(':');
-    PayloadChange change;
-    std::size_t used_t = 0, used_m = 0;
-    try {
-      if (colon == std::string::npos) throw std::invalid_argument("no ':'");
-      change.time_s = std::stod(entry.substr(0, colon), &used_t);
-      change.mass_kg = std::stod(entry.substr(colon + 1), &used_m);
-    } catch (const std::exception&) {
-      used_t = 0;
-    }
-    if (colon == std::string::npos || used_t != colon || used_m != entry.size() - colon - 1 ||
-        !std::isfinite(change.time_s) || !std::isfinite(change.mass_kg)) {
+    const auto time_s = colon == std::string::npos ? std::nullopt : number(entry.substr(0, colon));
+    const auto mass_kg =
+        colon == std::string::npos ? std::nullopt : number(entry.substr(colon + 1));
+    if (!time_s || !mass_kg) {
       throw std::invalid_argument("--payload entry '" + entry + "': expected TIME_S:MASS_KG");
     }
-    if (change.time_s < 0 || change.mass_kg < 0) {
+    if (*time_s < 0 || *mass_kg < 0) {
       throw std::invalid_argument("--payload entry '" + entry + "': time and mass must be >= 0");
     }
-    if (!out.empty() && change.time_s <= out.back().time_s) {
+    if (!out.empty() && *time_s <= out.back().time_s) {
       throw std::invalid_argument("--payload entry '" + entry + "': times must increase");
     }
-    out.push_back(change);
-    begin = end + 1;
+    out.push_back({*time_s, *mass_kg});
   }
   return out;
 }

@@ -135,23 +135,21 @@ void replace_first(std::string& s, const std::string& from, const std::string& t
 std::string scenario(const TempDir& dir, const std::string& name, const std::string& bus,
                      double stop_time_s) {
   std::string s = example(bus.empty() ? "step_response.yaml" : "hil_step_response.yaml");
-  auto replace = [&](const std::string& from, const std::string& to) {
-    replace_first(s, from, to);
-  };
   const std::string fmus = std::filesystem::path(TELECOSIM_TELEHANDLER_CAN_FMU).parent_path();
   for (std::size_t at; (at = s.find("../build/default/fmus")) != std::string::npos;)
     s.replace(at, 21, fmus);
-  replace("gains_file: gains/table1.yaml",
-          "gains_file: " + std::string(TELECOSIM_EXAMPLES_DIR) + "/gains/table1.yaml");
-  replace(bus.empty() ? "../results/step_response.csv" : "../results/hil_step_response.csv",
-          (dir.path() / (name + ".csv")).string());
-  replace("stop_time_s: 12", "stop_time_s: " + std::to_string(stop_time_s));
-  replace("variables: [", "variables: [plant.fault, ");
+  replace_first(s, "gains_file: gains/table1.yaml",
+                "gains_file: " + std::string(TELECOSIM_EXAMPLES_DIR) + "/gains/table1.yaml");
+  replace_first(s,
+                bus.empty() ? "../results/step_response.csv" : "../results/hil_step_response.csv",
+                (dir.path() / (name + ".csv")).string());
+  replace_first(s, "stop_time_s: 12", "stop_time_s: " + std::to_string(stop_time_s));
+  replace_first(s, "variables: [", "variables: [plant.fault, ");
   if (!bus.empty()) {
-    replace("\"unix:/tmp/telecosim-vbus.sock\"", "\"" + bus + "\"");
+    replace_first(s, "\"unix:/tmp/telecosim-vbus.sock\"", "\"" + bus + "\"");
     // The default response_timeout_s (0.5 s): two answers in a row that late
     // latch a fault, and an ASan ECU on a loaded machine must not be one.
-    replace("command_period_s: 0.01}", "command_period_s: 0.01, response_timeout_s: 0.5}");
+    replace_first(s, "command_period_s: 0.01}", "command_period_s: 0.01, response_timeout_s: 0.5}");
   }
   return dir.write(name + ".yaml", s).string();
 }
@@ -323,21 +321,19 @@ TEST(HardwareInTheLoop, IdentifyRecoversTheHiddenMachineFromItsCanLog) {
   Process ecu({TELECOSIM_EXECUTABLE, "ecu", "--bus", "unix:" + bus, "--parameters", hidden},
               "/dev/null", "virtual ECU on");
   std::string s = example("identification/crane.yaml");
-  auto replace = [&](const std::string& from, const std::string& to) {
-    replace_first(s, from, to);
-  };
   const std::string fmus = std::filesystem::path(TELECOSIM_TELEHANDLER_CAN_FMU).parent_path();
   for (std::size_t at; (at = s.find("../../build/default/fmus")) != std::string::npos;)
     s.replace(at, 24, fmus);
-  replace("telehandler_twin.fmu", "telehandler_can.fmu\n    parameters: {bus: \"unix:" + bus +
-                                      "\", lockstep: true, command_period_s: 0.01, "
-                                      "response_timeout_s: 0.5}");
+  replace_first(s, "telehandler_twin.fmu",
+                "telehandler_can.fmu\n    parameters: {bus: \"unix:" + bus +
+                    "\", lockstep: true, command_period_s: 0.01, "
+                    "response_timeout_s: 0.5}");
   const std::string examples = std::string(TELECOSIM_EXAMPLES_DIR) + "/identification/";
-  replace("trajectory_file: crane_trajectory.yaml",
-          "trajectory_file: " + examples + "crane_trajectory.yaml");
-  replace("gains_file: gains.yaml", "gains_file: " + examples + "gains.yaml");
-  replace("../../results/identification/crane.csv", (dir.path() / "crane.csv").string());
-  if (short_run) replace("stop_time_s: 94", "stop_time_s: 8");
+  replace_first(s, "trajectory_file: crane_trajectory.yaml",
+                "trajectory_file: " + examples + "crane_trajectory.yaml");
+  replace_first(s, "gains_file: gains.yaml", "gains_file: " + examples + "gains.yaml");
+  replace_first(s, "../../results/identification/crane.csv", (dir.path() / "crane.csv").string());
+  if (short_run) replace_first(s, "stop_time_s: 94", "stop_time_s: 8");
   // The virtual machine carries no panel here (as in commission.sh).
   const std::size_t events = s.find("events:"), record = s.find("record:");
   ASSERT_LT(events, record);
