@@ -1,7 +1,7 @@
 # Packaging of FMI 2.0 and FMI 3.0 Co-Simulation FMUs.
 #
 # telecosim_add_fmu(NAME <modelIdentifier> SOURCES <src>... [LINK_LIBRARIES <lib>...]
-#                   [RESOURCES <file-or-dir>...])
+#                   [RESOURCES <file-or-dir>...] [FMI3_ONLY] [LS_BUS])
 #   Builds a component written with the fmu_api framework: its sources define
 #   telecosim::fmu::model_info() and create_slave(). From the one variable
 #   table it produces both versions:
@@ -10,12 +10,19 @@
 #     <NAME>_describe   the build-time generator of both modelDescription.xml,
 #     <NAME>_fmu        the target that zips ${TELECOSIM_FMU_DIR}/<NAME>.fmu,
 #     <NAME>_fmi3_fmu   the target that zips ${TELECOSIM_FMU_DIR}/fmi3/<NAME>.fmu.
+#   FMI3_ONLY skips the FMI 2.0 binary and package (a component that needs
+#   Binary or clocks). LS_BUS: the table has a bus terminal; its
+#   terminalsAndIcons.xml and FMI-LS-BUS manifest go into the FMI 3.0 package
+#   (the generator refuses a mismatch either way).
 #
 # telecosim_package_fmu(NAME <modelIdentifier> LIBRARY <target> MODEL_DESCRIPTION <xml>
-#                       [FMI_VERSION 2|3] [RESOURCES <file-or-dir>...])
+#                       [FMI_VERSION 2|3] [RESOURCES <file-or-dir>...]
+#                       [EXTRA_ROOT <dir> EXTRA_ENTRIES <name>... EXTRA_DEPENDS <file>...])
 #   Zips any FMU binary with its modelDescription.xml (used directly for FMUs
 #   not written with the framework). FMI 3.0 FMUs go to ${TELECOSIM_FMU_DIR}/fmi3,
 #   their binary to binaries/x86_64-linux (FMI 2.0: binaries/linux64).
+#   EXTRA_ROOT's EXTRA_ENTRIES (e.g. terminalsAndIcons, extra) are copied to
+#   the archive's root.
 #
 # The FMU is also left unpacked in <build>/<dir>/<NAME>.fmu.d (.fmi3.fmu.d) for inspection.
 
@@ -24,7 +31,8 @@ set(TELECOSIM_FMI2_EXPORTS_MAP ${CMAKE_CURRENT_LIST_DIR}/fmi2_exports.map)
 set(TELECOSIM_FMI3_EXPORTS_MAP ${CMAKE_CURRENT_LIST_DIR}/fmi3_exports.map)
 
 function(telecosim_package_fmu)
-  cmake_parse_arguments(ARG "" "NAME;LIBRARY;MODEL_DESCRIPTION;FMI_VERSION" "RESOURCES" ${ARGN})
+  cmake_parse_arguments(ARG "" "NAME;LIBRARY;MODEL_DESCRIPTION;FMI_VERSION;EXTRA_ROOT"
+                        "RESOURCES;EXTRA_ENTRIES;EXTRA_DEPENDS" ${ARGN})
   if(NOT ARG_NAME OR NOT ARG_LIBRARY OR NOT ARG_MODEL_DESCRIPTION)
     message(FATAL_ERROR "telecosim_package_fmu: NAME, LIBRARY and MODEL_DESCRIPTION are required")
   endif()
@@ -55,6 +63,11 @@ function(telecosim_package_fmu)
       list(APPEND resource_files ${abs})
     endif()
   endforeach()
+  set(copy_extra "")
+  foreach(entry IN LISTS ARG_EXTRA_ENTRIES)
+    list(APPEND copy_extra COMMAND ${CMAKE_COMMAND} -E copy_directory ${ARG_EXTRA_ROOT}/${entry}
+         ${stage}/${entry})
+  endforeach()
   add_custom_command(
     OUTPUT ${fmu}
     COMMAND ${CMAKE_COMMAND} -E rm -rf ${stage}
@@ -64,10 +77,11 @@ function(telecosim_package_fmu)
             ${stage}/binaries/${platform}/${ARG_NAME}.so
     COMMAND ${CMAKE_COMMAND} -E copy ${ARG_MODEL_DESCRIPTION} ${stage}/modelDescription.xml
     ${copy_resources}
+    ${copy_extra}
     COMMAND ${CMAKE_COMMAND} -E rm -f ${fmu}
     COMMAND ${CMAKE_COMMAND} -E chdir ${stage} ${CMAKE_COMMAND} -E tar cf ${fmu} --format=zip
-            modelDescription.xml binaries resources
-    DEPENDS ${ARG_LIBRARY} ${ARG_MODEL_DESCRIPTION} ${resource_files}
+            modelDescription.xml binaries resources ${ARG_EXTRA_ENTRIES}
+    DEPENDS ${ARG_LIBRARY} ${ARG_MODEL_DESCRIPTION} ${resource_files} ${ARG_EXTRA_DEPENDS}
     COMMENT "Packaging ${fmu}"
     VERBATIM)
   add_custom_target(${target} ALL DEPENDS ${fmu})
@@ -75,7 +89,7 @@ function(telecosim_package_fmu)
 endfunction()
 
 function(telecosim_add_fmu)
-  cmake_parse_arguments(ARG "" "NAME" "SOURCES;LINK_LIBRARIES;RESOURCES" ${ARGN})
+  cmake_parse_arguments(ARG "FMI3_ONLY;LS_BUS" "NAME" "SOURCES;LINK_LIBRARIES;RESOURCES" ${ARGN})
   if(NOT ARG_NAME OR NOT ARG_SOURCES)
     message(FATAL_ERROR "telecosim_add_fmu: NAME and SOURCES are required")
   endif()
@@ -85,12 +99,14 @@ function(telecosim_add_fmu)
   target_link_libraries(${ARG_NAME}_model PUBLIC telecosim::fmu_framework ${ARG_LINK_LIBRARIES})
   telecosim_warnings(${ARG_NAME}_model)
 
-  add_library(${ARG_NAME} MODULE)
-  target_link_libraries(${ARG_NAME} PRIVATE ${ARG_NAME}_model telecosim_fmi2_abi)
-  target_link_options(${ARG_NAME} PRIVATE -Wl,--exclude-libs,ALL
-                      -Wl,--version-script=${TELECOSIM_FMI2_EXPORTS_MAP})
-  set_target_properties(${ARG_NAME} PROPERTIES LINK_DEPENDS ${TELECOSIM_FMI2_EXPORTS_MAP})
-  set_target_properties(${ARG_NAME} PROPERTIES PREFIX "" OUTPUT_NAME ${ARG_NAME})
+  if(NOT ARG_FMI3_ONLY)
+    add_library(${ARG_NAME} MODULE)
+    target_link_libraries(${ARG_NAME} PRIVATE ${ARG_NAME}_model telecosim_fmi2_abi)
+    target_link_options(${ARG_NAME} PRIVATE -Wl,--exclude-libs,ALL
+                        -Wl,--version-script=${TELECOSIM_FMI2_EXPORTS_MAP})
+    set_target_properties(${ARG_NAME} PROPERTIES LINK_DEPENDS ${TELECOSIM_FMI2_EXPORTS_MAP})
+    set_target_properties(${ARG_NAME} PROPERTIES PREFIX "" OUTPUT_NAME ${ARG_NAME})
+  endif()
 
   # The FMI 3.0 binary has the same file name (<modelIdentifier>.so) in its own directory.
   add_library(${ARG_NAME}_fmi3 MODULE)
@@ -106,15 +122,35 @@ function(telecosim_add_fmu)
 
   set(xml ${CMAKE_CURRENT_BINARY_DIR}/${ARG_NAME}_modelDescription.xml)
   set(xml3 ${CMAKE_CURRENT_BINARY_DIR}/${ARG_NAME}_fmi3_modelDescription.xml)
+  set(outputs ${xml3})
+  set(describe_fmi2 COMMAND ${ARG_NAME}_describe ${xml})
+  if(ARG_FMI3_ONLY)
+    set(describe_fmi2 "")
+  else()
+    list(APPEND outputs ${xml})
+  endif()
+  set(ls_bus_args "")
+  set(extra "")
+  if(ARG_LS_BUS)
+    set(ls_bus_dir ${CMAKE_CURRENT_BINARY_DIR}/${ARG_NAME}_ls_bus)
+    set(ls_bus_files ${ls_bus_dir}/terminalsAndIcons/terminalsAndIcons.xml
+                     ${ls_bus_dir}/extra/org.fmi-standard.fmi-ls-bus/fmi-ls-manifest.xml)
+    list(APPEND outputs ${ls_bus_files})
+    set(ls_bus_args --ls-bus ${ls_bus_dir})
+    set(extra EXTRA_ROOT ${ls_bus_dir} EXTRA_ENTRIES terminalsAndIcons extra
+              EXTRA_DEPENDS ${ls_bus_files})
+  endif()
   add_custom_command(
-    OUTPUT ${xml} ${xml3}
-    COMMAND ${ARG_NAME}_describe ${xml}
-    COMMAND ${ARG_NAME}_describe --fmi3 ${xml3}
+    OUTPUT ${outputs}
+    ${describe_fmi2}
+    COMMAND ${ARG_NAME}_describe --fmi3 ${ls_bus_args} ${xml3}
     DEPENDS ${ARG_NAME}_describe
-    COMMENT "Generating the FMI 2.0 and 3.0 modelDescription.xml of ${ARG_NAME}"
+    COMMENT "Generating the modelDescription.xml of ${ARG_NAME}"
     VERBATIM)
-  telecosim_package_fmu(NAME ${ARG_NAME} LIBRARY ${ARG_NAME} MODEL_DESCRIPTION ${xml}
-                        RESOURCES ${ARG_RESOURCES})
+  if(NOT ARG_FMI3_ONLY)
+    telecosim_package_fmu(NAME ${ARG_NAME} LIBRARY ${ARG_NAME} MODEL_DESCRIPTION ${xml}
+                          RESOURCES ${ARG_RESOURCES})
+  endif()
   telecosim_package_fmu(NAME ${ARG_NAME} LIBRARY ${ARG_NAME}_fmi3 MODEL_DESCRIPTION ${xml3}
-                        FMI_VERSION 3 RESOURCES ${ARG_RESOURCES})
+                        FMI_VERSION 3 RESOURCES ${ARG_RESOURCES} ${extra})
 endfunction()

@@ -25,4 +25,10 @@ target_link_libraries(telecosim_virtual_ecu PUBLIC telecosim::hardware telecosim
 telecosim_warnings(telecosim_virtual_ecu)
 
 telecosim_add_fmu(NAME telehandler_can SOURCES fmu/telehandler_can.cpp
-                  LINK_LIBRARIES telecosim::hardware telecosim::axis_contract)
+                  LINK_LIBRARIES telecosim::hardware telecosim::axis_contract LS_BUS)
+
+# The virtual ECU as an FMU on an FMI-LS-BUS terminal (FMI 3.0 only: Binary
+# and clocks), the twin's model files as its resources.
+telecosim_add_fmu(NAME telehandler_ecu SOURCES fmu/telehandler_ecu.cpp
+                  LINK_LIBRARIES telecosim::virtual_ecu telecosim::axis_contract
+                  RESOURCES ${PROJECT_SOURCE_DIR}/plant/resources FMI3_ONLY LS_BUS)

@@ -18,6 +18,17 @@
 /// ECU's answer, which ends with the winch encoder's frames; otherwise each
 /// cycle lasts command_period_s of wall time. tau_ext, initial.* and
 /// payload_mass_kg belong to the twin: the machine has its own.
+///
+/// FMI-LS-BUS (FMI 3.0 build, `bus: ls-bus`, lockstep): the frames travel as
+/// LS-BUS CAN Transmit operations through the CAN Bus Terminal, connected by
+/// the importer to telehandler_ecu.fmu's (direct communication). The same
+/// cycles run event-driven instead of waiting: a step opens its first cycle
+/// and asks for Event Mode; each complete answer delivered in Event Mode
+/// closes a cycle and opens the next, the step's last one writes the
+/// outputs. Bring-up runs the same way in the Event Mode after
+/// initialisation. An answer missing when the instant settles counts as
+/// missed at the next step; a fault found at a bus point discards the next
+/// step. Malformed operations are logged and counted in rejected_frames.
 
 #include <chrono>
 #include <cmath>
@@ -30,6 +41,7 @@
 #include "telecosim/contract/axis_contract.hpp"
 #include "telecosim/fmu/slave.hpp"
 #include "telecosim/hardware/can_channel.hpp"
+#include "telecosim/hardware/ls_bus_can.hpp"
 #include "telecosim/hardware/telehandler_host.hpp"
 
 namespace telecosim::fmu {
@@ -52,9 +64,12 @@ constexpr fmi2ValueReference kFaultCode = kFirstOwnInteger, kRejected = kFirstOw
                              kMissedAnswers = kFirstOwnInteger + 5;
 constexpr fmi2ValueReference kBus = kFirstOwnString;
 constexpr std::uint32_t kSyncId = 0x080;
+/// The `bus` value that selects the bus terminal (FMI 3.0).
+constexpr const char* kLsBus = "ls-bus";
 
 /// The bus named by the `bus` parameter: a SocketCAN interface name,
-/// `unix:PATH` (telecosim vbus) or `socketcand://HOST:PORT/BUS`.
+/// `unix:PATH` (telecosim vbus) or `socketcand://HOST:PORT/BUS` (`ls-bus`
+/// is the terminal, handled by the component).
 hw::CanChannel open_bus(const std::string& bus) {
   if (bus.empty()) throw std::invalid_argument("parameter 'bus' is empty (can0 or unix:PATH)");
   if (bus.rfind("unix:", 0) == 0) return hw::CanChannel::connect_unix(bus.substr(5));
@@ -108,6 +123,26 @@ class TelehandlerCan final : public Slave {
           "missed_answers_to_fault = " + std::to_string(config.missed_answers_to_fault) +
           " must be at least 1");
     }
+    ls_bus_ = string(kBus) == kLsBus;
+    if (ls_bus_) {
+      if (!bus_connected()) {
+        throw std::runtime_error(
+            "parameter 'bus' = 'ls-bus': the CAN bus terminal is not connected (FMI 2.0, or the "
+            "importer did not use Event Mode); connect it to telehandler_ecu's in the config's "
+            "buses: section");
+      }
+      if (!boolean(kLockstep)) {
+        throw std::invalid_argument(
+            "parameter 'bus' = 'ls-bus' runs in lockstep with the ECU: set lockstep: true");
+      }
+      host_ = std::make_unique<hw::TelehandlerHost>(config);
+      // Bring-up as in the socket case, cycle by cycle at the bus points.
+      max_bring_up_cycles_ = std::lround(real(kStartupTimeout) / period_s);
+      phase_ = Phase::kBringUp;
+      begin_cycle();
+      flush();
+      return;
+    }
     try {
       channel_.emplace(open_bus(string(kBus)));
     } catch (const std::exception& e) {
@@ -118,11 +153,6 @@ class TelehandlerCan final : public Slave {
     // Bring-up: feedback from the gateway and both encoders, a position for
     // every axis, no motion.
     const auto deadline = Clock::now() + seconds(real(kStartupTimeout));
-    auto all_positions = [&] {
-      for (std::size_t a = 0; a < kAxes.size(); ++a)
-        if (!host_->position(a)) return false;
-      return true;
-    };
     while (!host_->comm_ok() || !all_positions()) {
       if (host_->gateway().fault() != hw::MachineFault::kNone) {
         throw std::runtime_error("machine fault during bring-up on bus '" + string(kBus) +
@@ -164,6 +194,7 @@ class TelehandlerCan final : public Slave {
     }
     std::array<double, hw::kAxisCount> commands{};
     for (std::size_t a = 0; a < kAxes.size(); ++a) commands[a] = real(at(kCmd, a));
+    if (ls_bus_) return step_on_bus(current_time_s, step_s, cycles, commands);
     host_->gateway().set_commands(commands);
     for (long n = 0; n < cycles; ++n) {
       cycle();
@@ -190,6 +221,31 @@ class TelehandlerCan final : public Slave {
     go_neutral();
     host_.reset();
     channel_.reset();
+    outbox_.clear();
+    cycle_open_ = false;
+    phase_ = Phase::kBringUp;
+  }
+
+  /// LS-BUS: the frames of the ECU, each step of the protocol that they
+  /// complete.
+  void DoBusReceive(std::span<const std::uint8_t> operations) override {
+    if (!ls_bus_ || !host_) return;
+    const hw::ls_bus::Decoded decoded = hw::ls_bus::decode(operations);
+    for (const std::string& reason : decoded.reasons) {
+      log(fmi2Warning, "logStatusWarning", "malformed LS-BUS operation rejected: " + reason);
+    }
+    malformed_operations_ += static_cast<long>(decoded.malformed.size());
+    for (const hw::ls_bus::Operation& op : decoded.operations) {
+      if (const auto* t = std::get_if<hw::ls_bus::Transmit>(&op); t != nullptr && !t->remote) {
+        host_->receive(t->message);
+        note(t->message);
+      }
+    }
+    if (cycle_open_ && answered_) {
+      end_cycle();
+      advance();
+    }
+    flush();
   }
 
  private:
@@ -198,6 +254,102 @@ class TelehandlerCan final : public Slave {
   std::string fault_text() const {
     return host_->fault_text() + " [fault_code " +
            std::to_string(static_cast<int>(host_->fault())) + "]";
+  }
+
+  enum class Phase { kBringUp, kEnabling, kReady };
+
+  [[nodiscard]] bool all_positions() const {
+    for (std::size_t a = 0; a < kAxes.size(); ++a)
+      if (!host_->position(a)) return false;
+    return true;
+  }
+
+  /// LS-BUS: open the step's first cycle; the event that follows runs the
+  /// rest (advance()).
+  StepResult step_on_bus(double current_time_s, double step_s, long cycles,
+                         const std::array<double, hw::kAxisCount>& commands) {
+    if (phase_ != Phase::kReady) {
+      throw std::runtime_error(
+          phase_ == Phase::kBringUp
+              ? "no feedback on the LS-BUS terminal during initialisation (" + fault_text() +
+                    "): is it connected to telehandler_ecu's, and is the ECU answering?"
+              : "the machine did not enable during initialisation: " + fault_text());
+    }
+    if (cycle_open_) end_cycle();  // the last step's answer never came
+    if (host_->fault() != hw::MachineFault::kNone) {
+      go_neutral();
+      write_outputs(step_s);
+      return StepResult::discard(current_time_s, "machine fault, neutral sent: " + fault_text(),
+                                 true);
+    }
+    host_->gateway().set_commands(commands);
+    step_s_ = step_s;
+    cycles_left_ = cycles - 1;
+    begin_cycle();
+    flush();
+    return StepResult::ok();
+  }
+
+  /// LS-BUS: after a cycle closed, what the protocol does next: the
+  /// bring-up's checks and cycles, then the step's remaining cycles.
+  void advance() {
+    switch (phase_) {
+      case Phase::kBringUp:
+        if (host_->comm_ok() && all_positions()) {
+          if (!host_->gateway().request_enable(true)) {
+            throw std::runtime_error("the host could not request enable: " + host_->fault_text());
+          }
+          phase_ = Phase::kEnabling;
+          return advance();
+        }
+        if (host_->gateway().fault() != hw::MachineFault::kNone) {
+          throw std::runtime_error("machine fault during bring-up on the LS-BUS terminal: " +
+                                   fault_text());
+        }
+        if (++bring_up_cycles_ > max_bring_up_cycles_) {
+          throw std::runtime_error("no feedback on the LS-BUS terminal within " +
+                                   std::to_string(max_bring_up_cycles_) +
+                                   " cycles (startup_timeout_s): " + fault_text());
+        }
+        begin_cycle();
+        return;
+      case Phase::kEnabling:
+        if (host_->gateway().enable_confirmed()) {
+          phase_ = Phase::kReady;
+          for (std::size_t a = 0; a < kAxes.size(); ++a) previous_[a] = *host_->position(a);
+          write_outputs(0.0);
+          return;
+        }
+        if (host_->fault() != hw::MachineFault::kNone) {
+          go_neutral();
+          throw std::runtime_error(
+              "the machine did not enable on the LS-BUS terminal, neutral "
+              "sent: " +
+              fault_text());
+        }
+        begin_cycle();
+        return;
+      case Phase::kReady:
+        if (host_->fault() != hw::MachineFault::kNone) {
+          go_neutral();
+          write_outputs(step_s_);
+          return;
+        }
+        if (cycles_left_ > 0) {
+          --cycles_left_;
+          begin_cycle();
+          return;
+        }
+        write_outputs(step_s_);
+        return;
+    }
+  }
+
+  /// LS-BUS: the queued frames as one Tx_Data value.
+  void flush() {
+    if (outbox_.empty()) return;
+    bus_send(hw::ls_bus::encode(outbox_));
+    outbox_.clear();
   }
 
   static Clock::duration seconds(double s) {
@@ -214,6 +366,10 @@ class TelehandlerCan final : public Slave {
   }
 
   void send(const hw::CanMessage& m) {
+    if (ls_bus_) {
+      outbox_.emplace_back(hw::ls_bus::Transmit{m, false});
+      return;
+    }
     if (!channel_->write(m)) throw hw::CanError("bus '" + string(kBus) + "': send buffer full");
   }
 
@@ -268,6 +424,17 @@ class TelehandlerCan final : public Slave {
   /// One protocol cycle of command_period_s.
   void cycle() {
     const auto start = Clock::now();
+    begin_cycle();
+    if (boolean(kLockstep)) {
+      receive_until(start + seconds(real(kResponseTimeout)), [&] { return answered_; });
+    } else {
+      receive_until(start + std::chrono::microseconds(period_us_), [] { return false; });
+    }
+    end_cycle();
+  }
+
+  /// A cycle's frames: the host's, then (lockstep) a SYNC that asks for the answer.
+  void begin_cycle() {
     for (const hw::CanMessage& m : host_->process(period_us_)) send(m);
     if (boolean(kLockstep)) {
       hw::CanMessage sync;
@@ -280,22 +447,31 @@ class TelehandlerCan final : public Slave {
       ++unanswered_syncs_;
       host_->sync_sent();
       send(sync);
-      receive_until(start + seconds(real(kResponseTimeout)), [&] { return answered_; });
-      host_->answer_wait_over(real(kResponseTimeout) * 1e3);
-    } else {
-      receive_until(start + std::chrono::microseconds(period_us_), [] { return false; });
     }
+    cycle_open_ = true;
+  }
+
+  /// The wait for a lockstep answer is over (answered or not).
+  void end_cycle() {
+    if (boolean(kLockstep)) host_->answer_wait_over(real(kResponseTimeout) * 1e3);
+    cycle_open_ = false;
   }
 
   /// Neutral with the stop bit (or disabled), sent once, whatever the state.
   void go_neutral() noexcept {
-    if (!host_ || !channel_) return;
+    if (!host_ || (!channel_ && !ls_bus_)) return;
     try {
       host_->gateway().set_commands({});
       host_->gateway().request_enable(false);
       for (const hw::CanMessage& m : host_->process(period_us_)) {
-        if (m.extended) (void)channel_->write(m);
+        if (!m.extended) continue;
+        if (ls_bus_) {
+          outbox_.emplace_back(hw::ls_bus::Transmit{m, false});
+        } else {
+          (void)channel_->write(m);
+        }
       }
+      flush();
     } catch (const std::exception&) {
       // The bus is gone: the gateway's own timeout makes the machine neutral.
     }
@@ -330,7 +506,7 @@ class TelehandlerCan final : public Slave {
     integer(kFaultCode) = static_cast<int>(host_->fault());
     integer(kRejected) =
         static_cast<int>(host_->gateway().rejected_frames() + host_->basket().rejected_frames() +
-                         host_->winch().rejected_frames());
+                         host_->winch().rejected_frames() + malformed_operations_);
     real(kFeedbackAge) = host_->gateway().feedback_age_us() * 1e-6;
   }
 
@@ -343,6 +519,16 @@ class TelehandlerCan final : public Slave {
   bool awaiting_winch_position_ = false;
   long statuses_at_sync_ = 0;
   long unanswered_syncs_ = 0;  ///< SYNCs sent whose answer has not come
+  bool cycle_open_ = false;    ///< a cycle's frames went out, its wait is not over
+  // The LS-BUS terminal (bus: ls-bus).
+  bool ls_bus_ = false;
+  std::vector<hw::ls_bus::Operation> outbox_;  ///< frames of the current hook
+  Phase phase_ = Phase::kBringUp;
+  long bring_up_cycles_ = 0;
+  long max_bring_up_cycles_ = 0;
+  long cycles_left_ = 0;  ///< cycles of the current step still to open
+  double step_s_ = 0;
+  long malformed_operations_ = 0;
 };
 
 Variable own(std::string name, fmi2ValueReference vr, VariableType type, Causality causality,
@@ -418,7 +604,9 @@ const ModelInfo& model_info() {
                        .can_get_and_set_fmu_state = false,
                        .can_serialize_fmu_state = false},
       .default_experiment = {.start_time_s = 0.0, .step_size_s = 0.02},
-      .variables = variables()});
+      .variables = variables(),
+      .bus_terminal =
+          BusTerminal{.name = "CAN", .description = "the machine's CAN bus, with bus: ls-bus"}});
   return info;
 }
 

@@ -1,5 +1,6 @@
 #include "telecosim/master/config.hpp"
 
+#include <algorithm>
 #include <set>
 
 #include "telecosim/master/yaml_reader.hpp"
@@ -56,8 +57,8 @@ Config read_config(const fs::path& file) {
   if (root.IsNull()) throw ConfigError({file, 1}, "empty document: the config must be a mapping");
   if (!root.IsMap()) r.fail(root, "the config must be a mapping");
   r.keys(root, "the config",
-         {"simulation", "components", "connections", "events", "record", "metrics", "comparison",
-          "tuning"});  // `tuning` is read by telecosim tune (commissioning/)
+         {"simulation", "components", "connections", "buses", "events", "record", "metrics",
+          "comparison", "tuning"});  // `tuning` is read by telecosim tune (commissioning/)
 
   const YAML::Node sim = root["simulation"];
   if (!sim) r.fail(root, "missing 'simulation'");
@@ -143,6 +144,37 @@ Config read_config(const fs::path& file) {
   if (const YAML::Node conns = root["connections"]) {
     if (!conns.IsSequence()) r.fail(conns, "'connections' must be a list");
     for (const YAML::Node& n : conns) c.connections.push_back(parse_connection(r, n));
+  }
+
+  if (const YAML::Node buses = root["buses"]) {
+    if (!buses.IsSequence()) r.fail(buses, "'buses' must be a list of buses");
+    for (const YAML::Node& n : buses) {
+      if (!n.IsSequence() || n.size() < 2) {
+        r.fail(n, "a bus is a list of at least two bus terminals, [component.terminal, ...]");
+      }
+      BusConfig bus{{}, r.at(n)};
+      for (const YAML::Node& t : n) {
+        std::string name = r.text(t, "bus terminal");
+        const std::size_t dot = name.find('.');
+        if (dot == std::string::npos || dot == 0 || dot + 1 == name.size()) {
+          r.fail(t, "bus terminal '" + name + "' is not component.terminal");
+        }
+        if (!names.contains(name.substr(0, dot))) {
+          r.fail(t, "bus terminal '" + name + "': unknown component '" + name.substr(0, dot) + "'");
+        }
+        for (const BusConfig& other : c.buses) {
+          if (std::find(other.terminals.begin(), other.terminals.end(), name) !=
+              other.terminals.end()) {
+            r.fail(t, "bus terminal '" + name + "' is already on the bus at " + other.origin.str());
+          }
+        }
+        if (std::find(bus.terminals.begin(), bus.terminals.end(), name) != bus.terminals.end()) {
+          r.fail(t, "bus terminal '" + name + "' is twice on this bus");
+        }
+        bus.terminals.push_back(std::move(name));
+      }
+      c.buses.push_back(std::move(bus));
+    }
   }
 
   if (const YAML::Node events = root["events"]) {

@@ -2,10 +2,12 @@
 
 #include <time.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <map>
 #include <memory>
+#include <set>
 #include <thread>
 
 #include "telecosim/fmu_import/error.hpp"
@@ -60,6 +62,7 @@ class Runner {
     build_transfers();
     build_events();
     build_recording();
+    build_bus_points();
   }
 
   RunReport run() {
@@ -183,6 +186,82 @@ class Runner {
     }
   }
 
+  /// Each bus is served after the last of its components in the stepping
+  /// order (Jacobi: after all), when all of them have reached the same time.
+  void build_bus_points() {
+    const auto& order = system_.order();
+    bus_after_.resize(system_.components().size());
+    for (std::size_t b = 0; b < system_.buses().size(); ++b) {
+      std::size_t last = 0;
+      for (const BusTerminalRef& t : system_.buses()[b].terminals) {
+        on_bus_.insert(t.component);
+        const auto at = static_cast<std::size_t>(
+            std::find(order.begin(), order.end(), t.component) - order.begin());
+        last = std::max(last, at);
+      }
+      bus_after_[order[last]].push_back(b);
+    }
+  }
+
+  /// FMI-LS-BUS direct communication at one instant: in Event Mode, each
+  /// terminal's Tx_Data (when its Tx_Clock ticked) goes to every other
+  /// terminal's Rx_Data with Rx_Clock, then every member updates; repeated
+  /// while anything was sent (answers within the instant), at most
+  /// kMaxBusRounds times.
+  void serve_bus(const Bus& bus, double t) {
+    auto& components = system_.components();
+    std::vector<std::vector<std::uint8_t>> incoming(bus.terminals.size());
+    for (int round = 0;; ++round) {
+      bool sent = false;
+      for (auto& in : incoming) in.clear();
+      for (std::size_t s = 0; s < bus.terminals.size(); ++s) {
+        const BusTerminalRef& from = bus.terminals[s];
+        Instance& i = *components[from.component].instance;
+        if (!i.get_clock(from.tx_clock)) continue;
+        const std::vector<std::uint8_t> data = i.get_binary(from.tx_data);
+        sent = true;
+        for (std::size_t d = 0; d < bus.terminals.size(); ++d) {
+          if (d != s) incoming[d].insert(incoming[d].end(), data.begin(), data.end());
+        }
+      }
+      bool again = sent;
+      for (std::size_t d = 0; d < bus.terminals.size(); ++d) {
+        const BusTerminalRef& to = bus.terminals[d];
+        Instance& i = *components[to.component].instance;
+        if (!incoming[d].empty()) {
+          i.set_clock(to.rx_clock, true);
+          i.set_binary(to.rx_data, incoming[d]);
+        }
+        again = i.update_discrete_states() || again;
+      }
+      if (!again) return;
+      if (round + 1 == kMaxBusRounds) {
+        throw std::runtime_error("at t = " + std::to_string(t) + " s: the bus at " +
+                                 bus.origin.str() + " did not settle within " +
+                                 std::to_string(kMaxBusRounds) +
+                                 " exchanges: its terminals keep sending at the same instant");
+      }
+    }
+  }
+
+  /// The bus points due after component k stepped: Event Mode for the
+  /// buses' members if one of them asked for it.
+  void serve_buses_after(std::size_t k, double t) {
+    auto& components = system_.components();
+    for (std::size_t b : bus_after_[k]) {
+      const Bus& bus = system_.buses()[b];
+      const bool asked = std::any_of(
+          bus.terminals.begin(), bus.terminals.end(),
+          [&](const auto& m) { return components[m.component].instance->event_handling_needed(); });
+      if (!asked) continue;
+      std::set<std::size_t> members;
+      for (const BusTerminalRef& m : bus.terminals) members.insert(m.component);
+      for (std::size_t m : members) components[m].instance->enter_event_mode();
+      serve_bus(bus, t);
+      for (std::size_t m : members) components[m].instance->enter_step_mode();
+    }
+  }
+
   void initialise() {
     const Config& c = system_.config();
     for (Component& comp : system_.components()) {
@@ -193,6 +272,10 @@ class Runner {
     }
     for (std::size_t k : system_.order()) move_inputs(k);
     for (Component& comp : system_.components()) comp.instance->exit_initialization_mode();
+    // The bus members left initialisation in Event Mode: the buses' first
+    // instant (bring-up exchanges), then Step Mode.
+    for (const Bus& bus : system_.buses()) serve_bus(bus, to_seconds(c.start_time));
+    for (std::size_t m : on_bus_) system_.components()[m].instance->enter_step_mode();
     if (options_.after_initialisation) options_.after_initialisation(system_);
     for (const std::string& w : system_.warnings()) report_.warnings.push_back(w);
   }
@@ -262,10 +345,12 @@ class Runner {
       for (Transfer& tr : transfers_) read(tr);
       for (Transfer& tr : transfers_) write(tr);
       for (std::size_t k : system_.order()) do_step(components[k], ts, h);
+      for (std::size_t k : system_.order()) serve_buses_after(k, ts + h);
     } else {
       for (std::size_t k : system_.order()) {
         move_inputs(k);
         do_step(components[k], ts, h);
+        serve_buses_after(k, ts + h);
       }
     }
   }
@@ -366,6 +451,9 @@ class Runner {
   std::vector<int> ints_;
   std::unique_ptr<CsvRecorder> recorder_;
   RunReport report_;
+  static constexpr int kMaxBusRounds = 1000;
+  std::vector<std::vector<std::size_t>> bus_after_;  ///< per component: buses served after it
+  std::set<std::size_t> on_bus_;                     ///< components with Event Mode
 };
 
 }  // namespace

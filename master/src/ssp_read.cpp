@@ -543,6 +543,16 @@ void Reader::master_annotation(pugi::xml_node root) {
         f.fail(n, "kind=\"" + kind + "\" is not set, ramp or impulse");
       }
       config_.events.push_back(e);
+    } else if (what == "Bus") {
+      // FMI-LS-BUS direct communication between bus terminals (`buses:`).
+      attributes(n, {"terminals"}, {"terminals"});
+      BusConfig bus{words(n.attribute("terminals").value()), f.origin(n)};
+      if (bus.terminals.size() < 2) f.fail(n, "a bus joins at least two bus terminals");
+      for (const std::string& t : bus.terminals) {
+        if (!components_.contains(t.substr(0, t.find('.'))) || t.find('.') == std::string::npos)
+          f.fail(n, "bus terminal '" + t + "' is not element.terminal of the system");
+      }
+      config_.buses.push_back(std::move(bus));
     } else if (what == "Record") {
       attributes(n, {"file", "decimation", "variables"}, {});
       config_.record.origin = f.origin(n);
@@ -578,7 +588,7 @@ void Reader::master_annotation(pugi::xml_node root) {
         config_.comparison.paper[paper.attribute("algorithm").value()] = number(paper, "value");
       }
     } else {
-      f.fail(n, "unknown element (valid: Event, Record, Metric, Comparison)");
+      f.fail(n, "unknown element (valid: Isolation, Event, Bus, Record, Metric, Comparison)");
     }
   }
 }

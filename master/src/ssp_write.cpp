@@ -289,6 +289,11 @@ void write_ssp(const Config& config, const fs::path& ssp) {
     if (ev.kind != EventConfig::Kind::kSet)
       n.append_attribute("duration") = seconds(ev.duration).c_str();
   }
+  for (const BusConfig& bus : config.buses) {
+    std::string terminals;
+    for (const std::string& t : bus.terminals) terminals += (terminals.empty() ? "" : " ") + t;
+    master.append_child("tcs:Bus").append_attribute("terminals") = terminals.c_str();
+  }
   if (!config.record.file.empty() || !config.record.variables.empty() ||
       config.record.decimation != 1) {
     pugi::xml_node n = master.append_child("tcs:Record");

@@ -63,13 +63,24 @@ System::System(const Config& config, FmuLibrary* library) : config_(config) {
   // One load (unpack, dlopen) per distinct FMU file, shared by its instances.
   FmuLibrary own;
   FmuLibrary& fmus = library != nullptr ? *library : own;
+  std::set<std::string> on_a_bus;
+  for (const BusConfig& b : config_.buses) {
+    for (const std::string& t : b.terminals) on_a_bus.insert(t.substr(0, t.find('.')));
+  }
   for (const ComponentConfig& c : config_.components) {
     Component component;
     component.name = c.name;
     try {
       component.fmu = fmus.load(c.fmu, c.isolation);
+      if (on_a_bus.contains(c.name) && component.fmu->description().fmi_major_version != 3) {
+        throw ConfigError(c.origin, "component '" + c.name + "' is on a bus, but " +
+                                        c.fmu.string() +
+                                        " is FMI 2.0: bus terminals (FMI-LS-BUS) are FMI 3.0");
+      }
       component.instance = std::make_unique<fmu_import::Instance>(
-          component.fmu, c.name, fmu_import::InstanceOptions{.call_timeout_s = c.call_timeout_s});
+          component.fmu, c.name,
+          fmu_import::InstanceOptions{.call_timeout_s = c.call_timeout_s,
+                                      .event_mode_used = on_a_bus.contains(c.name)});
     } catch (const fmu_import::FmuError& e) {
       throw ConfigError(c.origin, "component '" + c.name + "': " + e.what());
     }
@@ -96,6 +107,7 @@ System::System(const Config& config, FmuLibrary* library) : config_(config) {
     }
   }
   resolve_connections();
+  resolve_buses();
   compute_order();
 
   std::set<std::pair<std::size_t, fmi2ValueReference>> connected;
@@ -226,6 +238,56 @@ void System::resolve_connections() {
       }
       connections_.push_back({sources[k], to, cc.origin});
     }
+  }
+}
+
+void System::resolve_buses() {
+  for (const BusConfig& b : config_.buses) {
+    Bus bus{{}, b.origin};
+    for (const std::string& full : b.terminals) {
+      const std::size_t dot = full.find('.');
+      const auto it = std::find_if(components_.begin(), components_.end(), [&](const Component& c) {
+        return c.name == full.substr(0, dot);
+      });
+      const fmu_import::Fmu& fmu = *it->fmu;
+      const std::string name = full.substr(dot + 1);
+      const fmu_import::Terminal* terminal = nullptr;
+      std::vector<std::string> names;
+      for (const fmu_import::Terminal& t : fmu.terminals()) {
+        if (t.kind != "org.fmi-ls-bus.network-terminal") continue;
+        names.push_back(t.name);
+        if (t.name == name) terminal = &t;
+      }
+      if (terminal == nullptr) {
+        throw ConfigError(
+            b.origin,
+            "component '" + it->name + "' (" + fmu.description().model_name +
+                ") has no FMI-LS-BUS bus terminal '" + name + "'" +
+                (names.empty() ? std::string(" (it has none)") : did_you_mean(name, names)));
+      }
+      BusTerminalRef ref{static_cast<std::size_t>(it - components_.begin()), full};
+      for (auto [member, vr] : {std::pair{"Rx_Data", &ref.rx_data},
+                                {"Rx_Clock", &ref.rx_clock},
+                                {"Tx_Data", &ref.tx_data},
+                                {"Tx_Clock", &ref.tx_clock}}) {
+        const fmu_import::TerminalMember* m = nullptr;
+        for (const fmu_import::TerminalMember& candidate : terminal->members) {
+          if (candidate.member_name == member) m = &candidate;
+        }
+        const fmu_import::UnexchangedVariable* v = nullptr;
+        for (const fmu_import::UnexchangedVariable& u : fmu.description().unexchanged) {
+          if (m != nullptr && u.name == m->variable_name) v = &u;
+        }
+        const char* type = std::string_view(member).ends_with("Clock") ? "Clock" : "Binary";
+        if (v == nullptr || v->fmi3_type != type) {
+          throw ConfigError(b.origin, "bus terminal '" + full + "' has no " + type + " member " +
+                                          member + " (FMI-LS-BUS network terminal)");
+        }
+        *vr = v->value_reference;
+      }
+      bus.terminals.push_back(std::move(ref));
+    }
+    buses_.push_back(std::move(bus));
   }
 }
 

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "fmi3_harness.hpp"
 #include "telecosim/fmu/model_info.hpp"
 #include "telecosim/fmu_import/error.hpp"
 #include "telecosim/fmu_import/fmu.hpp"
@@ -27,79 +28,6 @@ namespace {
 using fmu_import::Fmu;
 using fmu_import::Instance;
 using ::testing::HasSubstr;
-
-struct Message {
-  fmi3Status status;
-  std::string category;
-  std::string text;
-};
-
-/// Drives one FMI 3.0 FMU through its C API, capturing what it logs.
-class Fmi3Harness {
- public:
-  explicit Fmi3Harness(const char* path) : fmu_(Fmu::load(path)) {
-    EXPECT_EQ(fmu_->description().fmi_major_version, 3);
-    instance = make("instance", token().c_str());
-  }
-  Fmi3Harness(const Fmi3Harness&) = delete;
-  Fmi3Harness& operator=(const Fmi3Harness&) = delete;
-  ~Fmi3Harness() {
-    if (instance != nullptr) f().free_instance(instance);
-  }
-
-  fmi3Instance make(const char* name, const char* instantiation_token, bool event_mode = false) {
-    const std::string resources = fmu_->resources_directory().string() + "/";
-    return f().instantiate_co_simulation(name, instantiation_token, resources.c_str(), fmi3False,
-                                         fmi3False, event_mode, fmi3False, nullptr, 0, this, &log,
-                                         nullptr);
-  }
-  [[nodiscard]] const fmu_import::Fmi3Functions& f() const { return fmu_->fmi3_functions(); }
-  [[nodiscard]] const fmu_import::ModelDescription& md() const { return fmu_->description(); }
-  [[nodiscard]] std::string token() const { return md().guid; }
-  [[nodiscard]] fmi3ValueReference vr(const char* name) const {
-    return md().find(name)->value_reference;
-  }
-  [[nodiscard]] bool logged(const std::string& needle) const {
-    for (const Message& m : messages) {
-      if (m.text.find(needle) != std::string::npos) return true;
-    }
-    return false;
-  }
-  void initialise(double stop_time = 10) {
-    ASSERT_EQ(f().enter_initialization_mode(instance, fmi3False, 0, 0.0, fmi3True, stop_time),
-              fmi3OK);
-    ASSERT_EQ(f().exit_initialization_mode(instance), fmi3OK);
-  }
-  fmi3Status step(double t, double h) {
-    fmi3Boolean event = fmi3True, terminate = fmi3True, early = fmi3True;
-    last_successful_time = -1;
-    const fmi3Status s =
-        f().do_step(instance, t, h, fmi3False, &event, &terminate, &early, &last_successful_time);
-    if (s <= fmi3Discard) {
-      EXPECT_FALSE(event);  // never without Event Mode
-      EXPECT_FALSE(early);  // never without earlyReturnAllowed
-      EXPECT_FALSE(terminate);
-    }
-    return s;
-  }
-  double get(const char* name) {
-    const fmi3ValueReference r = vr(name);
-    double v = std::nan("");
-    EXPECT_EQ(f().get_float64(instance, &r, 1, &v, 1), fmi3OK);
-    return v;
-  }
-
-  fmi3Instance instance = nullptr;
-  std::vector<Message> messages;
-  double last_successful_time = 0;
-
- private:
-  static void log(fmi3InstanceEnvironment env, fmi3Status status, fmi3String category,
-                  fmi3String message) {
-    static_cast<Fmi3Harness*>(env)->messages.push_back({status, category, message});
-  }
-  std::shared_ptr<const Fmu> fmu_;
-};
 
 TEST(Fmi3Description, HasTimeAtZeroAndEveryTableVariableAtItsPositionPlusOne) {
   const auto fmi2 = Fmu::load(TELECOSIM_PROBE_FMU);
@@ -192,7 +120,7 @@ TEST(Fmi3StateMachine, ModesFollowTheStandardWithoutEventMode) {
   ASSERT_EQ(f.reset(h.instance), fmi3OK);
   h.initialise();
   EXPECT_EQ(f.enter_event_mode(h.instance), fmi3Error);
-  EXPECT_TRUE(h.logged("hasEventMode=false"));
+  EXPECT_TRUE(h.logged("the instance was created with eventModeUsed = false"));
   ASSERT_EQ(f.reset(h.instance), fmi3OK);
   h.initialise();
   EXPECT_EQ(h.step(0, 0.5), fmi3OK);
@@ -296,7 +224,8 @@ std::vector<Call3> calls3() {
        },
        all},
       {"fmi3DoStep", [](Fmi3Harness& h) { return h.step(0.0, 0.1); }, {S3::kStepMode}},
-      // Event Mode exists only with eventModeUsed, which this FMU refuses.
+      // Event Mode exists only with eventModeUsed, which this FMU (no bus
+      // terminal) refuses.
       {"fmi3EnterEventMode", [](Fmi3Harness& h) { return h.f().enter_event_mode(h.instance); }, {}},
       {"fmi3EnterStepMode", [](Fmi3Harness& h) { return h.f().enter_step_mode(h.instance); }, {}},
   };

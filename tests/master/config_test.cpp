@@ -186,10 +186,9 @@ TEST(Config, BadFilesNameTheLine) {
   EXPECT_THAT(
       error_of("simulation: {start_time_s: 2, stop_time_s: 1, step_size_s: 0.1}\n" + kOneLag),
       HasSubstr("stop_time_s must be after start_time_s"));
-  EXPECT_THAT(
-      error_of(header() + kOneLag + "recorder: {}\n"),
-      HasSubstr("c.yaml:5: unknown key 'recorder' in the config (valid: comparison, components, "
-                "connections, events, metrics, record, simulation, tuning)"));
+  EXPECT_THAT(error_of(header() + kOneLag + "recorder: {}\n"),
+              HasSubstr("c.yaml:5: unknown key 'recorder' in the config (valid: buses, comparison, "
+                        "components, connections, events, metrics, record, simulation, tuning)"));
   EXPECT_THAT(error_of(header() + kOneLag + "connections:\n  - a.y => b.u\n"),
               HasSubstr("c.yaml:6: a connection is 'component.output -> component.input'"));
   EXPECT_THAT(error_of(header() + kOneLag + "events:\n  - {time_s: 1, set: a.u}\n"),

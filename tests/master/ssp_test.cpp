@@ -101,12 +101,15 @@ TEST(Ssp, EveryExampleRoundTripsBitIdentically) {
     EXPECT_EQ(back.metrics.size(), yaml.metrics.size());
     EXPECT_EQ(back.record.variables, yaml.record.variables);
     EXPECT_EQ(back.comparison.paper, yaml.comparison.paper);
+    ASSERT_EQ(back.buses.size(), yaml.buses.size());
+    for (std::size_t b = 0; b < yaml.buses.size(); ++b)
+      EXPECT_EQ(back.buses[b].terminals, yaml.buses[b].terminals);
     EXPECT_EQ(read_ssp(package).stop_time, yaml.stop_time);
     if (e.path().filename() == "hil_step_response.yaml") continue;  // needs a bus and an ECU
     yaml.stop_time = from_seconds(stop_s);
     expect_bit_identical(run_to_table(yaml), run_to_table(back), e.path().filename().string());
   }
-  EXPECT_EQ(configs, 14);  // 7 scenarios and 7 identification excitations
+  EXPECT_EQ(configs, 15);  // 8 scenarios and 7 identification excitations
 }
 
 // ---- Written by hand, from the standard's examples -------------------------

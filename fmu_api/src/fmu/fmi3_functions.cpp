@@ -11,9 +11,16 @@
 /// - Real -> Float64, Integer -> Int32, Boolean -> Boolean, String ->
 ///   String; every variable is a scalar. A getter or setter of any other
 ///   type finds no variable.
-/// - No Event Mode, clocks, early return, intermediate update, structural
-///   parameters or derivatives: the functions exist (every binary FMU
-///   exports the common API) and refuse with a logged reason.
+/// - Event Mode and clocks exist only for a component's FMI-LS-BUS bus
+///   terminal (ModelDefinition::bus_terminal): Binary Rx_Data / Tx_Data and
+///   triggered clocks Rx_Clock / Tx_Clock after the table's variables. With
+///   eventModeUsed, initialisation ends in Event Mode; Tx_Clock is raised when
+///   the component queued operations (after a step: eventHandlingNeeded) and
+///   falls when read; fmi3UpdateDiscreteStates hands the Rx_Data of an
+///   active Rx_Clock to the component (docs/fmi-variables.md, "Bus terminal").
+/// - No early return, intermediate update, structural parameters or
+///   derivatives: the functions exist (every binary FMU exports the common
+///   API) and refuse with a logged reason.
 ///
 /// State machine (FMI 3.0 section 4.2): as data, a mask of allowed states
 /// per function; an illegal call logs the function and the state and
@@ -49,6 +56,9 @@ enum State : unsigned {
   kStepDiscarded = 1u << 3,
   kTerminated = 1u << 4,
   kFatal = 1u << 5,
+  /// Only with a bus terminal and eventModeUsed; such a component saves no
+  /// FMU state, so this bit never has to be restored.
+  kEventMode = 1u << 6,
 };
 
 const char* state_name(State s) {
@@ -65,23 +75,25 @@ const char* state_name(State s) {
       return "Terminated";
     case kFatal:
       return "fatal";
+    case kEventMode:
+      return "Event Mode";
   }
   return "?";
 }
 
 constexpr unsigned kAnyButFatal =
-    kInstantiated | kInitializationMode | kStepMode | kStepDiscarded | kTerminated;
+    kInstantiated | kInitializationMode | kStepMode | kStepDiscarded | kTerminated | kEventMode;
 constexpr unsigned kMaskEnterInitialization = kInstantiated;
 constexpr unsigned kMaskExitInitialization = kInitializationMode;
-constexpr unsigned kMaskTerminate = kStepMode | kStepDiscarded;
+constexpr unsigned kMaskTerminate = kStepMode | kStepDiscarded | kEventMode;
 constexpr unsigned kMaskGet =
-    kInstantiated | kInitializationMode | kStepMode | kStepDiscarded | kTerminated;
-constexpr unsigned kMaskSet = kInstantiated | kInitializationMode | kStepMode;
+    kInstantiated | kInitializationMode | kStepMode | kStepDiscarded | kTerminated | kEventMode;
+constexpr unsigned kMaskSet = kInstantiated | kInitializationMode | kStepMode | kEventMode;
 constexpr unsigned kMaskDoStep = kStepMode;
 constexpr unsigned kMaskDerivatives =
     kInitializationMode | kStepMode | kStepDiscarded | kTerminated;
 constexpr unsigned kMaskOutputDerivatives = kStepMode | kStepDiscarded | kTerminated;
-constexpr unsigned kMaskNever = 0;  ///< Event Mode and clock functions: never in a state we have
+constexpr unsigned kMaskNever = 0;  ///< functions of capabilities no component has
 
 constexpr std::uint32_t kInstanceMagic = 0x54435333;  // "TCS3"
 
@@ -157,9 +169,53 @@ class Fmi3Instance final : public SlaveHost {
     return fmi2OK;
   }
 
+  /// eventModeUsed: initialisation then ends in Event Mode and the bus
+  /// terminal carries data.
+  void use_event_mode() {
+    event_mode_used_ = true;
+    connect_bus();
+  }
+
   fmi2Status exit_initialization_mode() {
-    exit_initialization();
-    state_ = kStepMode;  // no Event Mode (hasEventMode="false")
+    run_sending([&] { exit_initialization(); });
+    state_ = event_mode_used_ ? kEventMode : kStepMode;
+    return fmi2OK;
+  }
+
+  fmi2Status enter_event_mode() {
+    if (!event_mode_used_) {
+      log_error("fmi3EnterEventMode", "the instance was created with eventModeUsed = false");
+      return fmi2Error;
+    }
+    state_ = kEventMode;
+    return fmi2OK;
+  }
+
+  fmi2Status enter_step_mode() {
+    state_ = kStepMode;
+    return fmi2OK;
+  }
+
+  /// The component takes in what Rx_Clock delivered; nothing else is
+  /// discrete here, so one call settles the instant for this FMU.
+  fmi2Status update_discrete_states(fmi3Boolean* need_update, fmi3Boolean* terminate_simulation,
+                                    fmi3Boolean* nominals_changed, fmi3Boolean* values_changed,
+                                    fmi3Boolean* next_time_defined, fmi3Float64* next_time) {
+    if (rx_clock_) {
+      rx_clock_ = false;
+      std::vector<std::uint8_t> received;
+      received.swap(rx_);
+      run_sending([&] { bus_receive(received); });
+    }
+    auto put = [](fmi3Boolean* out, bool value) {
+      if (out != nullptr) *out = value;
+    };
+    put(need_update, false);
+    put(terminate_simulation, terminate_requested());
+    put(nominals_changed, false);
+    put(values_changed, false);
+    put(next_time_defined, false);
+    if (next_time != nullptr) *next_time = 0;
     return fmi2OK;
   }
 
@@ -171,7 +227,108 @@ class Fmi3Instance final : public SlaveHost {
 
   fmi2Status reset_instance() {
     reset();
+    clear_bus();
     state_ = kInstantiated;
+    return fmi2OK;
+  }
+
+  /// The bus member behind an FMI 3.0 value reference, if it is one.
+  [[nodiscard]] std::optional<BusMember> bus_member(fmi3ValueReference vr) const {
+    if (!info().definition().bus_terminal) return std::nullopt;
+    const std::size_t n = info().variables().size();
+    for (BusMember m :
+         {BusMember::kRxData, BusMember::kRxClock, BusMember::kTxData, BusMember::kTxClock}) {
+      if (vr == fmi3_bus_value_reference(n, m)) return m;
+    }
+    return std::nullopt;
+  }
+
+  [[nodiscard]] std::string bus_name(BusMember m) const {
+    static constexpr const char* kMember[] = {".Rx_Data", ".Rx_Clock", ".Tx_Data", ".Tx_Clock"};
+    return info().definition().bus_terminal->name + kMember[static_cast<std::size_t>(m)];
+  }
+
+  fmi2Status get_binary(const fmi3ValueReference vr[], std::size_t nvr, std::size_t sizes[],
+                        fmi3Binary values[], std::size_t n_values) {
+    constexpr const char* kFn = "fmi3GetBinary";
+    if (!check_counts(kFn, vr, nvr, values, n_values)) return fmi2Error;
+    if (nvr > 0 && sizes == nullptr) {
+      log_error(kFn, "valueSizes is NULL");
+      return fmi2Error;
+    }
+    for (std::size_t i = 0; i < nvr; ++i) {
+      const std::optional<BusMember> m = bus_member(vr[i]);
+      if (m != BusMember::kRxData && m != BusMember::kTxData) {
+        log_error(kFn, "no Binary variable has value reference " + std::to_string(vr[i]));
+        return fmi2Error;
+      }
+      const std::vector<std::uint8_t>& data = m == BusMember::kTxData ? bus_tx() : rx_;
+      sizes[i] = data.size();
+      values[i] = data.data();
+    }
+    return fmi2OK;
+  }
+
+  fmi2Status set_binary(const fmi3ValueReference vr[], std::size_t nvr, const std::size_t sizes[],
+                        const fmi3Binary values[], std::size_t n_values) {
+    constexpr const char* kFn = "fmi3SetBinary";
+    if (!check_counts(kFn, vr, nvr, values, n_values)) return fmi2Error;
+    if (nvr > 0 && sizes == nullptr) {
+      log_error(kFn, "valueSizes is NULL");
+      return fmi2Error;
+    }
+    for (std::size_t i = 0; i < nvr; ++i) {
+      const std::optional<BusMember> m = bus_member(vr[i]);
+      if (m != BusMember::kRxData) {
+        log_error(kFn, m ? "'" + bus_name(*m) + "' is an output"
+                         : "no Binary input has value reference " + std::to_string(vr[i]));
+        return fmi2Error;
+      }
+      if (state_ != kEventMode) {
+        log_error(kFn, "'" + bus_name(*m) + "' is clocked: set it in Event Mode, not in " +
+                           state_name(state_));
+        return fmi2Error;
+      }
+      if (sizes[i] > 0 && values[i] == nullptr) {
+        log_error(kFn, "'" + bus_name(*m) + "': value is NULL with a size of " +
+                           std::to_string(sizes[i]));
+        return fmi2Error;
+      }
+      rx_.assign(values[i], values[i] + sizes[i]);
+    }
+    return fmi2OK;
+  }
+
+  /// Tx_Clock reads active once per raising (the read lowers it).
+  fmi2Status get_clock(const fmi3ValueReference vr[], std::size_t nvr, fmi3Clock values[]) {
+    constexpr const char* kFn = "fmi3GetClock";
+    if (!check_counts(kFn, vr, nvr, values, nvr)) return fmi2Error;
+    for (std::size_t i = 0; i < nvr; ++i) {
+      const std::optional<BusMember> m = bus_member(vr[i]);
+      if (m != BusMember::kTxClock) {
+        log_error(kFn, m ? "'" + bus_name(*m) + "' is not an output clock"
+                         : "no output clock has value reference " + std::to_string(vr[i]));
+        return fmi2Error;
+      }
+      values[i] = tx_clock_;
+      if (tx_clock_) tx_collected_ = true;
+      tx_clock_ = false;
+    }
+    return fmi2OK;
+  }
+
+  fmi2Status set_clock(const fmi3ValueReference vr[], std::size_t nvr, const fmi3Clock values[]) {
+    constexpr const char* kFn = "fmi3SetClock";
+    if (!check_counts(kFn, vr, nvr, values, nvr)) return fmi2Error;
+    for (std::size_t i = 0; i < nvr; ++i) {
+      const std::optional<BusMember> m = bus_member(vr[i]);
+      if (m != BusMember::kRxClock) {
+        log_error(kFn, m ? "'" + bus_name(*m) + "' is not an input clock"
+                         : "no input clock has value reference " + std::to_string(vr[i]));
+        return fmi2Error;
+      }
+      rx_clock_ = values[i];
+    }
     return fmi2OK;
   }
 
@@ -285,8 +442,8 @@ class Fmi3Instance final : public SlaveHost {
       log_error(kFn, "an output argument is NULL");
       return fmi2Error;
     }
-    const fmi2Status status = step(kFn, t, h);
-    *event_handling_needed = fmi3False;
+    const fmi2Status status = run_sending([&] { return step(kFn, t, h); });
+    *event_handling_needed = event_mode_used_ && tx_clock_;
     *early_return = fmi3False;
     *terminate_simulation = terminate_requested();
     *last_successful = last_successful_time();
@@ -324,6 +481,28 @@ class Fmi3Instance final : public SlaveHost {
   }
 
  private:
+  /// Run component code that may queue operations: what the importer
+  /// collected (read Tx_Clock) goes first, and Tx_Clock then tells whether
+  /// anything waits.
+  template <typename Body>
+  auto run_sending(Body&& body) -> decltype(body()) {
+    if (tx_collected_) {
+      bus_tx().clear();
+      tx_collected_ = false;
+    }
+    struct Raise {
+      Fmi3Instance& self;
+      ~Raise() { self.tx_clock_ = !self.bus_tx().empty(); }
+    } raise{*this};
+    return body();
+  }
+
+  void clear_bus() {
+    bus_tx().clear();
+    rx_.clear();
+    rx_clock_ = tx_clock_ = tx_collected_ = false;
+  }
+
   fmi3Status fail(fmi3Status status) {
     state_ = status == fmi3Fatal || state_ == kFatal ? kFatal : kTerminated;
     return status;
@@ -334,7 +513,8 @@ class Fmi3Instance final : public SlaveHost {
   [[nodiscard]] static unsigned settable_states(const Variable& v) {
     const Settable can = settable(v);
     return (can.instantiated ? kInstantiated : 0u) |
-           (can.initialization ? kInitializationMode : 0u) | (can.stepping ? kStepMode : 0u);
+           (can.initialization ? kInitializationMode : 0u) |
+           (can.stepping ? kStepMode | kEventMode : 0u);
   }
 
   InstanceHandle handle_{kInstanceMagic, this};
@@ -342,6 +522,11 @@ class Fmi3Instance final : public SlaveHost {
   fmi3InstanceEnvironment environment_;
   std::vector<unsigned> settable_in_;  ///< per variable: states allowing fmi3Set<Type>
   State state_ = kInstantiated;
+  bool event_mode_used_ = false;
+  std::vector<std::uint8_t> rx_;  ///< Rx_Data as last set
+  bool rx_clock_ = false;         ///< Rx_Clock set active, not yet updated
+  bool tx_clock_ = false;         ///< Tx_Clock raised, not yet read
+  bool tx_collected_ = false;     ///< Tx_Clock read: Tx_Data may go
 };
 
 namespace {
@@ -433,7 +618,7 @@ fmi3Instance fmi3InstantiateCoSimulation(
                   (instantiationToken != nullptr ? instantiationToken : "NULL") +
                   " (modelDescription.xml and binary are from different builds)");
     }
-    if (eventModeUsed) {
+    if (eventModeUsed && !info.definition().bus_terminal) {
       return fail("eventModeUsed = true, but model '" + info.definition().model_name +
                   "' has no Event Mode (hasEventMode=\"false\")");
     }
@@ -451,6 +636,7 @@ fmi3Instance fmi3InstantiateCoSimulation(
     auto instance =
         std::make_unique<Fmi3Instance>(instanceName, instanceEnvironment, logMessage, loggingOn);
     instance->attach_slave(fmu::create_slave({info, instanceName, resources}));
+    if (eventModeUsed) instance->use_event_mode();
     ++fmu::g_instances_alive;
     return instance.release()->handle();
   } catch (const std::exception& e) {
@@ -484,7 +670,8 @@ fmi3Status fmi3ExitInitializationMode(fmi3Instance instance) {
 }
 
 fmi3Status fmi3EnterEventMode(fmi3Instance instance) {
-  return fmu::unsupported(instance, "fmi3EnterEventMode", fmu::kStepMode, "hasEventMode=false");
+  return fmu::call(instance, "fmi3EnterEventMode", fmu::kStepMode,
+                   [](Fmi3Instance& i) { return i.enter_event_mode(); });
 }
 
 fmi3Status fmi3Terminate(fmi3Instance instance) {
@@ -538,25 +725,30 @@ TELECOSIM_FMI3_ABSENT(Int64)
 TELECOSIM_FMI3_ABSENT(UInt64)
 #undef TELECOSIM_FMI3_ABSENT
 
-fmi3Status fmi3GetBinary(fmi3Instance instance, const fmi3ValueReference[], size_t nvr, size_t[],
-                         fmi3Binary[], size_t) {
-  return fmu::call(instance, "fmi3GetBinary", fmu::kMaskGet,
-                   [&](Fmi3Instance& i) { return i.no_variables("fmi3GetBinary", nvr); });
+fmi3Status fmi3GetBinary(fmi3Instance instance, const fmi3ValueReference vr[], size_t nvr,
+                         size_t valueSizes[], fmi3Binary values[], size_t nValues) {
+  return fmu::call(instance, "fmi3GetBinary", fmu::kMaskGet, [&](Fmi3Instance& i) {
+    return i.get_binary(vr, nvr, valueSizes, values, nValues);
+  });
 }
 
-fmi3Status fmi3SetBinary(fmi3Instance instance, const fmi3ValueReference[], size_t nvr,
-                         const size_t[], const fmi3Binary[], size_t) {
-  return fmu::call(instance, "fmi3SetBinary", fmu::kMaskSet,
-                   [&](Fmi3Instance& i) { return i.no_variables("fmi3SetBinary", nvr); });
+fmi3Status fmi3SetBinary(fmi3Instance instance, const fmi3ValueReference vr[], size_t nvr,
+                         const size_t valueSizes[], const fmi3Binary values[], size_t nValues) {
+  return fmu::call(instance, "fmi3SetBinary", fmu::kMaskSet, [&](Fmi3Instance& i) {
+    return i.set_binary(vr, nvr, valueSizes, values, nValues);
+  });
 }
 
-fmi3Status fmi3GetClock(fmi3Instance instance, const fmi3ValueReference[], size_t, fmi3Clock[]) {
-  return fmu::unsupported(instance, "fmi3GetClock", fmu::kMaskNever, "no clocks, no Event Mode");
+fmi3Status fmi3GetClock(fmi3Instance instance, const fmi3ValueReference vr[], size_t nvr,
+                        fmi3Clock values[]) {
+  return fmu::call(instance, "fmi3GetClock", fmu::kEventMode,
+                   [&](Fmi3Instance& i) { return i.get_clock(vr, nvr, values); });
 }
 
-fmi3Status fmi3SetClock(fmi3Instance instance, const fmi3ValueReference[], size_t,
-                        const fmi3Clock[]) {
-  return fmu::unsupported(instance, "fmi3SetClock", fmu::kMaskNever, "no clocks, no Event Mode");
+fmi3Status fmi3SetClock(fmi3Instance instance, const fmi3ValueReference vr[], size_t nvr,
+                        const fmi3Clock values[]) {
+  return fmu::call(instance, "fmi3SetClock", fmu::kEventMode,
+                   [&](Fmi3Instance& i) { return i.set_clock(vr, nvr, values); });
 }
 
 fmi3Status fmi3GetNumberOfVariableDependencies(fmi3Instance instance, fmi3ValueReference, size_t*) {
@@ -644,18 +836,24 @@ TELECOSIM_FMI3_CLOCK_FUNCTION(fmi3SetShiftFraction, const fmi3UInt64[], const fm
 
 fmi3Status fmi3EvaluateDiscreteStates(fmi3Instance instance) {
   return fmu::unsupported(instance, "fmi3EvaluateDiscreteStates", fmu::kMaskNever,
-                          "hasEventMode=false");
+                          "providesEvaluateDiscreteStates=false");
 }
 
-fmi3Status fmi3UpdateDiscreteStates(fmi3Instance instance, fmi3Boolean*, fmi3Boolean*, fmi3Boolean*,
-                                    fmi3Boolean*, fmi3Boolean*, fmi3Float64*) {
-  return fmu::unsupported(instance, "fmi3UpdateDiscreteStates", fmu::kMaskNever,
-                          "hasEventMode=false");
+fmi3Status fmi3UpdateDiscreteStates(fmi3Instance instance, fmi3Boolean* discreteStatesNeedUpdate,
+                                    fmi3Boolean* terminateSimulation,
+                                    fmi3Boolean* nominalsOfContinuousStatesChanged,
+                                    fmi3Boolean* valuesOfContinuousStatesChanged,
+                                    fmi3Boolean* nextEventTimeDefined, fmi3Float64* nextEventTime) {
+  return fmu::call(instance, "fmi3UpdateDiscreteStates", fmu::kEventMode, [&](Fmi3Instance& i) {
+    return i.update_discrete_states(
+        discreteStatesNeedUpdate, terminateSimulation, nominalsOfContinuousStatesChanged,
+        valuesOfContinuousStatesChanged, nextEventTimeDefined, nextEventTime);
+  });
 }
 
 fmi3Status fmi3EnterStepMode(fmi3Instance instance) {
-  return fmu::unsupported(instance, "fmi3EnterStepMode", fmu::kMaskNever,
-                          "hasEventMode=false: Step Mode follows initialisation directly");
+  return fmu::call(instance, "fmi3EnterStepMode", fmu::kEventMode,
+                   [](Fmi3Instance& i) { return i.enter_step_mode(); });
 }
 
 fmi3Status fmi3GetOutputDerivatives(fmi3Instance instance, const fmi3ValueReference[], size_t,

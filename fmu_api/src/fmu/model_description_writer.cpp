@@ -5,6 +5,8 @@
 #include <pugixml.hpp>
 #include <set>
 #include <sstream>
+#include <stdexcept>
+#include <string_view>
 #include <system_error>
 
 namespace telecosim::fmu {
@@ -148,6 +150,50 @@ std::string format_real(double value) {
   return std::string(buffer.data(), end);
 }
 
+namespace {
+
+/// The four variables of an LS-BUS CAN Bus Terminal (FMI-LS-BUS 1.0.0,
+/// "Bus Terminal"): clocked Binary data with the CAN MIME type, triggered
+/// clocks; the node's Tx_Clock is an output clock it raises when it sends.
+void add_bus_terminal_variables(pugi::xml_node vars, const BusTerminal& t,
+                                std::size_t variable_count) {
+  constexpr const char* kMime = "application/org.fmi-standard.fmi-ls-bus.can; version=\"1.0.0\"";
+  auto vr = [&](BusMember m) { return fmi3_bus_value_reference(variable_count, m); };
+  auto binary = [&](const char* member, BusMember self, BusMember clock, const char* causality,
+                    const char* description) {
+    pugi::xml_node b = vars.append_child("Binary");
+    b.append_attribute("name") = (t.name + "." + member).c_str();
+    b.append_attribute("valueReference") = vr(self);
+    b.append_attribute("description") = description;
+    b.append_attribute("causality") = causality;
+    b.append_attribute("variability") = "discrete";
+    if (std::string_view(causality) == "output") b.append_attribute("initial") = "calculated";
+    b.append_attribute("clocks") = vr(clock);
+    b.append_attribute("mimeType") = kMime;
+    b.append_attribute("maxSize") = 65536;
+    if (std::string_view(causality) == "input")
+      b.append_child("Start").append_attribute("value") = "";
+  };
+  auto clock = [&](const char* member, BusMember self, const char* causality,
+                   const char* description) {
+    pugi::xml_node c = vars.append_child("Clock");
+    c.append_attribute("name") = (t.name + "." + member).c_str();
+    c.append_attribute("valueReference") = vr(self);
+    c.append_attribute("description") = description;
+    c.append_attribute("causality") = causality;
+    c.append_attribute("variability") = "discrete";
+    c.append_attribute("intervalVariability") = "triggered";
+  };
+  binary("Rx_Data", BusMember::kRxData, BusMember::kRxClock, "input",
+         "LS-BUS CAN operations received (Rx_Clock active)");
+  clock("Rx_Clock", BusMember::kRxClock, "input", "the importer delivers Rx_Data");
+  binary("Tx_Data", BusMember::kTxData, BusMember::kTxClock, "output",
+         "LS-BUS CAN operations sent since Tx_Clock was last read");
+  clock("Tx_Clock", BusMember::kTxClock, "output", "the FMU has operations in Tx_Data");
+}
+
+}  // namespace
+
 std::string write_model_description(const ModelDefinition& d, std::string_view guid) {
   pugi::xml_document doc;
   pugi::xml_node root = add_root(doc, "2.0");
@@ -244,7 +290,8 @@ std::string write_model_description_fmi3(const ModelDefinition& d, std::string_v
   add_bool(cs, "providesIntermediateUpdate", false);
   add_bool(cs, "mightReturnEarlyFromDoStep", false);
   add_bool(cs, "canReturnEarlyAfterIntermediateUpdate", false);
-  add_bool(cs, "hasEventMode", false);
+  // Event Mode exists for the bus terminal's clocks (FMI-LS-BUS).
+  add_bool(cs, "hasEventMode", d.bus_terminal.has_value());
   add_bool(cs, "providesEvaluateDiscreteStates", false);
 
   add_unit_definitions(root, d);
@@ -285,6 +332,11 @@ std::string write_model_description_fmi3(const ModelDefinition& d, std::string_v
     if (v.causality == Causality::kOutput) outputs.push_back(vr);
     if (is_initial_unknown(v)) initial_unknowns.push_back(vr);
   }
+  if (d.bus_terminal) {
+    add_bus_terminal_variables(vars, *d.bus_terminal, d.variables.size());
+    outputs.push_back(fmi3_bus_value_reference(d.variables.size(), BusMember::kTxData));
+    outputs.push_back(fmi3_bus_value_reference(d.variables.size(), BusMember::kTxClock));
+  }
 
   pugi::xml_node structure = root.append_child("ModelStructure");
   for (std::uint32_t vr : outputs) {
@@ -293,6 +345,45 @@ std::string write_model_description_fmi3(const ModelDefinition& d, std::string_v
   for (std::uint32_t vr : initial_unknowns) {
     structure.append_child("InitialUnknown").append_attribute("valueReference") = vr;
   }
+  return to_text(doc);
+}
+
+std::string write_terminals_and_icons(const ModelDefinition& d) {
+  if (!d.bus_terminal) throw std::invalid_argument("model '" + d.model_name + "' has no terminal");
+  const BusTerminal& t = *d.bus_terminal;
+  pugi::xml_document doc;
+  pugi::xml_node decl = doc.append_child(pugi::node_declaration);
+  decl.append_attribute("version") = "1.0";
+  decl.append_attribute("encoding") = "UTF-8";
+  pugi::xml_node root = doc.append_child("fmiTerminalsAndIcons");
+  root.append_attribute("fmiVersion") = "3.0";
+  pugi::xml_node terminal = root.append_child("Terminals").append_child("Terminal");
+  terminal.append_attribute("name") = t.name.c_str();
+  terminal.append_attribute("matchingRule") = "org.fmi-ls-bus.transceiver";
+  terminal.append_attribute("terminalKind") = "org.fmi-ls-bus.network-terminal";
+  if (!t.description.empty()) terminal.append_attribute("description") = t.description.c_str();
+  for (const char* member : {"Tx_Data", "Tx_Clock", "Rx_Data", "Rx_Clock"}) {
+    pugi::xml_node m = terminal.append_child("TerminalMemberVariable");
+    m.append_attribute("variableName") = (t.name + "." + member).c_str();
+    m.append_attribute("memberName") = member;
+    m.append_attribute("variableKind") = "signal";
+  }
+  return to_text(doc);
+}
+
+std::string write_ls_bus_manifest(const ModelDefinition& d) {
+  if (!d.bus_terminal) throw std::invalid_argument("model '" + d.model_name + "' has no terminal");
+  pugi::xml_document doc;
+  pugi::xml_node decl = doc.append_child(pugi::node_declaration);
+  decl.append_attribute("version") = "1.0";
+  decl.append_attribute("encoding") = "UTF-8";
+  pugi::xml_node root = doc.append_child("fmiLayeredStandardManifest");
+  root.append_attribute("xmlns:fmi-ls") = "http://fmi-standard.org/fmi-ls-manifest";
+  root.append_attribute("fmi-ls:fmi-ls-name") = "org.fmi-standard.fmi-ls-bus";
+  root.append_attribute("fmi-ls:fmi-ls-version") = "1.0.0";
+  root.append_attribute("fmi-ls:fmi-ls-description") =
+      "FMI-LS-BUS CAN: a network FMU with one Bus Terminal, no bus simulation inside";
+  root.append_attribute("isBusSimulationFMU") = "false";
   return to_text(doc);
 }
 

@@ -109,6 +109,19 @@ std::vector<std::string> validate(const ModelDefinition& d) {
       }
     }
   }
+  if (const std::optional<BusTerminal>& t = d.bus_terminal) {
+    const std::string who = "bus terminal '" + t->name + "': ";
+    if (!is_c_identifier(t->name)) problems.push_back(who + "the name is not an identifier");
+    for (const char* member : {".Rx_Data", ".Rx_Clock", ".Tx_Data", ".Tx_Clock"}) {
+      if (by_name.contains(t->name + member)) {
+        problems.push_back(who + "the table already has a variable '" + t->name + member + "'");
+      }
+    }
+    // Bus operations in flight are not part of an FMU state.
+    if (d.capabilities.can_get_and_set_fmu_state) {
+      problems.push_back(who + "a component with a bus terminal cannot get and set FMU states");
+    }
+  }
   return problems;
 }
 

@@ -34,6 +34,7 @@ void Slave::DoExitInitializationMode() {}
 void Slave::DoTerminate() {}
 void Slave::DoSaveState(StateWriter&) const {}
 void Slave::DoLoadState(StateReader&) {}
+void Slave::DoBusReceive(std::span<const std::uint8_t>) {}
 
 void Slave::log(fmi2Status status, std::string_view category, std::string_view message) const {
   if (log_sink_ != nullptr) log_sink_->log(status, category, message);

@@ -102,6 +102,11 @@ class SlaveHost : public LogSink {
   [[nodiscard]] double last_successful_time() const { return last_successful_time_s_; }
   [[nodiscard]] bool terminate_requested() const { return terminate_requested_; }
 
+  // The bus terminal (FMI 3.0): the slave's queue of operations to send.
+  void connect_bus() { slave_->bus_connected_ = true; }
+  [[nodiscard]] std::vector<std::uint8_t>& bus_tx() { return slave_->bus_tx_; }
+  void bus_receive(std::span<const std::uint8_t> operations) { slave_->DoBusReceive(operations); }
+
   // FMU state: the variable values, the times, the API's machine state and
   // the component's own bytes, checked against the model's token on load.
   [[nodiscard]] bool can_get_and_set_state() const {

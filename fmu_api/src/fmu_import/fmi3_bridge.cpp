@@ -28,6 +28,8 @@ struct Bridge {
   double stop_time = 0;
   double last_successful_time = 0;
   bool terminate_requested = false;
+  bool event_mode_used = false;
+  bool event_handling_needed = false;       ///< the last fmi3DoStep's
   std::unique_ptr<fmi3Boolean[]> booleans;  ///< fmi2Boolean (int) <-> fmi3Boolean (bool)
   std::size_t boolean_capacity = 0;
 
@@ -287,9 +289,10 @@ fmi2Status do_step(fmi2Component c, fmi2Real t, fmi2Real h, fmi2Boolean no_set_s
   if (s >= fmi2Error) return s;
   b->last_successful_time = last;
   b->terminate_requested = terminate_simulation;
-  if (event_handling_needed || early_return) {
+  b->event_handling_needed = event_handling_needed && b->event_mode_used;
+  if ((event_handling_needed && !b->event_mode_used) || early_return) {
     b->log(fmi2Error, std::string("fmi3DoStep asked for ") +
-                          (event_handling_needed ? "Event Mode" : "an early return") +
+                          (early_return ? "an early return" : "Event Mode") +
                           ", which the FMU was instantiated without (eventModeUsed and "
                           "earlyReturnAllowed are false)");
     return fmi2Error;
@@ -395,9 +398,14 @@ Fmi2Functions functions() {
   return f;
 }
 
+fmi3Instance native(fmi2Component c) { return bridge(c)->instance; }
+
+bool event_handling_needed(fmi2Component c) { return bridge(c)->event_handling_needed; }
+
 fmi2Component instantiate(const Fmi3Functions& f, const ModelDescription& md,
                           const std::filesystem::path& resources, const char* instance_name,
-                          const fmi2CallbackFunctions* callbacks, bool logging_on) {
+                          const fmi2CallbackFunctions* callbacks, bool logging_on,
+                          ClockUse clocks) {
   auto b = std::make_unique<Bridge>();
   b->f = &f;
   b->logger = callbacks->logger;
@@ -412,12 +420,13 @@ fmi2Component instantiate(const Fmi3Functions& f, const ModelDescription& md,
     if (t == "UInt16") b->narrow.emplace(v.value_reference, Narrow::kUInt16);
     if (b->narrow.contains(v.value_reference)) b->names.emplace(v.value_reference, v.name);
   }
-  if (md.has_clocks) {
+  if (md.has_clocks && clocks == ClockUse::kRefused) {
     b->log(fmi2Error, "fmi3InstantiateCoSimulation: model '" + md.model_name +
-                          "' has clocks, which need Event Mode; this master runs FMI 3.0 FMUs "
-                          "without Event Mode");
+                          "' has clocks outside an FMI-LS-BUS bus terminal; this master runs "
+                          "Event Mode only for bus terminals");
     return nullptr;
   }
+  b->event_mode_used = clocks == ClockUse::kEventMode;
   // resourcePath: a native directory path ending in a separator, or NULL.
   std::error_code ec;
   std::string path;
@@ -427,8 +436,8 @@ fmi2Component instantiate(const Fmi3Functions& f, const ModelDescription& md,
   }
   b->instance = f.instantiate_co_simulation(
       instance_name, md.guid.c_str(), path.empty() ? nullptr : path.c_str(), fmi3False, logging_on,
-      /*eventModeUsed=*/fmi3False, /*earlyReturnAllowed=*/fmi3False, nullptr, 0, b.get(),
-      log_message, nullptr);
+      b->event_mode_used, /*earlyReturnAllowed=*/fmi3False, nullptr, 0, b.get(), log_message,
+      nullptr);
   if (b->instance == nullptr) return nullptr;
   return b.release();
 }

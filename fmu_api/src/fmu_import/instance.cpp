@@ -3,6 +3,8 @@
 #include <cstdarg>
 #include <cstdio>
 #include <cstdlib>
+#include <set>
+#include <string>
 #include <utility>
 
 #include "fmi3_bridge.hpp"
@@ -20,6 +22,31 @@ void require_sizes(std::size_t nvr, std::size_t nvalues, const char* function) {
   }
 }
 
+/// Whether every clock of `fmu` is a member of an FMI-LS-BUS network
+/// terminal (which then stays idle while the master does not connect it).
+bool clocks_in_bus_terminals(const Fmu& fmu) {
+  std::set<std::string> members;
+  auto collect = [&](const auto& self, const std::vector<Terminal>& terminals) -> void {
+    for (const Terminal& t : terminals) {
+      if (t.kind == "org.fmi-ls-bus.network-terminal") {
+        for (const TerminalMember& m : t.members) members.insert(m.variable_name);
+      }
+      self(self, t.terminals);
+    }
+  };
+  collect(collect, fmu.terminals());
+  for (const UnexchangedVariable& u : fmu.description().unexchanged) {
+    if (u.fmi3_type == "Clock" && !members.contains(u.name)) return false;
+  }
+  return true;
+}
+
+fmi3_bridge::ClockUse clock_use(const Fmu& fmu, bool event_mode_used) {
+  if (event_mode_used) return fmi3_bridge::ClockUse::kEventMode;
+  return clocks_in_bus_terminals(fmu) ? fmi3_bridge::ClockUse::kIdle
+                                      : fmi3_bridge::ClockUse::kRefused;
+}
+
 }  // namespace
 
 Instance::Instance(std::shared_ptr<const Fmu> fmu, std::string instance_name,
@@ -29,11 +56,16 @@ Instance::Instance(std::shared_ptr<const Fmu> fmu, std::string instance_name,
       options_(std::move(options)),
       resource_uri_(fmu::path_to_file_uri(std::filesystem::absolute(fmu_->resources_directory()))),
       callbacks_{&Instance::logger_callback, std::calloc, std::free, nullptr, this} {
+  if (options_.event_mode_used && fmu_->description().fmi_major_version != 3) {
+    throw FmuError(fmu_->source().string() + ": '" + name_ +
+                   "' is FMI 2.0 Co-Simulation, which has no Event Mode");
+  }
   const char* guid = fmu_->description().guid.c_str();
   component_ = fmu_->description().fmi_major_version == 3
                    ? fmi3_bridge::instantiate(fmu_->fmi3_functions(), fmu_->description(),
                                               fmu_->resources_directory(), name_.c_str(),
-                                              &callbacks_, options_.logging_on)
+                                              &callbacks_, options_.logging_on,
+                                              clock_use(*fmu_, options_.event_mode_used))
                : fmu_->isolation() == Isolation::kProcess
                    ? host_process::instantiate(*fmu_, name_.c_str(), guid, resource_uri_.c_str(),
                                                &callbacks_, false, options_.logging_on,
@@ -297,6 +329,75 @@ FmuState::~FmuState() {
   if (owner_ != nullptr && state_ != nullptr) {
     owner_->fmu_->functions().free_fmu_state(owner_->component_, &state_);
   }
+}
+
+void* Instance::event_mode_instance(const char* function) const {
+  if (!options_.event_mode_used) {
+    throw FmuError(std::string(function) + " of '" + name_ +
+                   "': the instance was created without Event Mode");
+  }
+  return fmi3_bridge::native(component_);
+}
+
+bool Instance::event_handling_needed() const {
+  return options_.event_mode_used && fmi3_bridge::event_handling_needed(component_);
+}
+
+void Instance::enter_event_mode() {
+  void* i = event_mode_instance("fmi3EnterEventMode");
+  check(static_cast<fmi2Status>(fmu_->fmi3_functions().enter_event_mode(i)), "fmi3EnterEventMode");
+}
+
+void Instance::enter_step_mode() {
+  void* i = event_mode_instance("fmi3EnterStepMode");
+  check(static_cast<fmi2Status>(fmu_->fmi3_functions().enter_step_mode(i)), "fmi3EnterStepMode");
+}
+
+bool Instance::update_discrete_states() {
+  void* i = event_mode_instance("fmi3UpdateDiscreteStates");
+  fmi3Boolean need_update = fmi3False, terminate = fmi3False, nominals = fmi3False,
+              values = fmi3False, next_defined = fmi3False;
+  fmi3Float64 next = 0;
+  check(static_cast<fmi2Status>(fmu_->fmi3_functions().update_discrete_states(
+            i, &need_update, &terminate, &nominals, &values, &next_defined, &next)),
+        "fmi3UpdateDiscreteStates");
+  return need_update;
+}
+
+bool Instance::get_clock(std::uint32_t vr) {
+  void* i = event_mode_instance("fmi3GetClock");
+  fmi3Clock value = fmi3ClockInactive;
+  check(static_cast<fmi2Status>(fmu_->fmi3_functions().get_clock(i, &vr, 1, &value)),
+        "fmi3GetClock");
+  return value;
+}
+
+void Instance::set_clock(std::uint32_t vr, bool active) {
+  void* i = event_mode_instance("fmi3SetClock");
+  const fmi3Clock value = active;
+  check(static_cast<fmi2Status>(fmu_->fmi3_functions().set_clock(i, &vr, 1, &value)),
+        "fmi3SetClock");
+}
+
+std::vector<std::uint8_t> Instance::get_binary(std::uint32_t vr) const {
+  void* i = event_mode_instance("fmi3GetBinary");
+  std::size_t size = 0;
+  fmi3Binary value = nullptr;
+  check(static_cast<fmi2Status>(fmu_->fmi3_functions().get_binary(i, &vr, 1, &size, &value, 1)),
+        "fmi3GetBinary");
+  if (size > 0 && value == nullptr) {
+    throw FmuError("fmi3GetBinary of '" + name_ + "': NULL value of " + std::to_string(size) +
+                   " bytes");
+  }
+  return size > 0 ? std::vector<std::uint8_t>(value, value + size) : std::vector<std::uint8_t>{};
+}
+
+void Instance::set_binary(std::uint32_t vr, std::span<const std::uint8_t> value) {
+  void* i = event_mode_instance("fmi3SetBinary");
+  const std::size_t size = value.size();
+  const fmi3Binary data = value.data();
+  check(static_cast<fmi2Status>(fmu_->fmi3_functions().set_binary(i, &vr, 1, &size, &data, 1)),
+        "fmi3SetBinary");
 }
 
 }  // namespace telecosim::fmu_import

@@ -173,7 +173,7 @@ class Parser {
     std::string reason;
     if (type == "Clock") {
       md.has_clocks = true;
-      reason = "a clock (Event Mode is not used by this master)";
+      reason = "a clock (this master uses Event Mode only for the bus terminals in buses:)";
     } else if (structural) {
       reason = "a structural parameter (Configuration Mode is not used by this master)";
     } else if (e.child("Dimension")) {
@@ -190,7 +190,9 @@ class Parser {
     } else if (type == "Int64" || type == "UInt32" || type == "UInt64" || type == "Enumeration") {
       reason = "of type " + std::string(type) + ", wider than the master's Integer (Int32)";
     } else if (type == "Binary") {
-      reason = "of type Binary, which the master does not exchange";
+      reason =
+          "of type Binary, which the master does not exchange (it moves Binary only "
+          "between the bus terminals in buses:)";
     } else {
       fail(e, "variable '" + v.name + "': unknown type element <" + std::string(type) + ">");
     }

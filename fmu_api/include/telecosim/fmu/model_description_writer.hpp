@@ -22,9 +22,20 @@ namespace telecosim::fmu {
 /// The FMI 3.0 Co-Simulation modelDescription.xml of the same table, with
 /// `token` as its instantiationToken: Float64/Int32/Boolean/String scalars,
 /// value references by fmi3_value_reference(), the independent variable
-/// `time` first, no Event Mode (docs/fmi-variables.md, "FMI 3.0").
+/// `time` first, then the bus terminal's variables if there is one (and
+/// with it Event Mode) (docs/fmi-variables.md, "FMI 3.0").
 [[nodiscard]] std::string write_model_description_fmi3(const ModelDefinition& definition,
                                                        std::string_view token);
+
+/// The terminalsAndIcons/terminalsAndIcons.xml of a component with a bus
+/// terminal: one Terminal of kind org.fmi-ls-bus.network-terminal.
+/// @throws std::invalid_argument if the definition has no terminal.
+[[nodiscard]] std::string write_terminals_and_icons(const ModelDefinition& definition);
+
+/// extra/org.fmi-standard.fmi-ls-bus/fmi-ls-manifest.xml of the same: a
+/// network FMU (isBusSimulationFMU="false") of FMI-LS-BUS 1.0.0.
+/// @throws std::invalid_argument if the definition has no terminal.
+[[nodiscard]] std::string write_ls_bus_manifest(const ModelDefinition& definition);
 
 /// Shortest text that reads back as exactly `value` (std::to_chars).
 [[nodiscard]] std::string format_real(double value);

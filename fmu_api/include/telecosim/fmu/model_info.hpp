@@ -92,6 +92,25 @@ struct DefaultExperiment {
   std::optional<double> step_size_s;
 };
 
+/// An FMI-LS-BUS CAN Bus Terminal (FMI 3.0 build only): four variables that
+/// follow the table's in the FMI 3.0 description, `<name>.Rx_Data` and
+/// `<name>.Tx_Data` (Binary, the LS-BUS operations) and `<name>.Rx_Clock`
+/// and `<name>.Tx_Clock` (triggered clocks), with the terminal in
+/// terminalsAndIcons.xml and the layered standard's manifest. The FMI 2.0
+/// build has no Binary or clocks and leaves the terminal out.
+struct BusTerminal {
+  std::string name = "CAN";
+  std::string description;
+};
+
+/// Offsets of the terminal's variables after the table's last one, in
+/// FMI 3.0 value references: fmi3_value_reference(variables.size()) + offset.
+enum class BusMember : std::uint32_t { kRxData, kRxClock, kTxData, kTxClock };
+[[nodiscard]] inline constexpr std::uint32_t fmi3_bus_value_reference(std::size_t variable_count,
+                                                                      BusMember member) {
+  return fmi3_value_reference(variable_count) + static_cast<std::uint32_t>(member);
+}
+
 /// Everything modelDescription.xml says about a component.
 struct ModelDefinition {
   std::string model_name;
@@ -103,6 +122,8 @@ struct ModelDefinition {
   CoSimulationCapabilities capabilities;
   DefaultExperiment default_experiment;
   std::vector<Variable> variables;
+  /// FMI 3.0 only; a component with one has Event Mode there.
+  std::optional<BusTerminal> bus_terminal;
 };
 
 /// A validated ModelDefinition with its derived GUID and lookup tables.

@@ -7,8 +7,10 @@
 /// components: state machine, value-reference and type checks, logging,
 /// exception containment, FMU state capture and serialisation.
 
+#include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -107,6 +109,21 @@ class Slave {
   /// restored when this is called (parameters included).
   virtual void DoLoadState(StateReader& reader);
 
+  /// FMI 3.0 with a bus terminal, in fmi3UpdateDiscreteStates: the LS-BUS
+  /// operations the importer delivered in Rx_Data with Rx_Clock active
+  /// (docs/fmi-variables.md, "Bus terminal"). Default: ignore them.
+  virtual void DoBusReceive(std::span<const std::uint8_t> operations);
+
+  /// Queue LS-BUS operations for Tx_Data; the framework raises Tx_Clock and,
+  /// after a step, eventHandlingNeeded. Kept until the importer reads
+  /// Tx_Clock: nothing is dropped while it is not connected.
+  void bus_send(std::span<const std::uint8_t> operations) {
+    bus_tx_.insert(bus_tx_.end(), operations.begin(), operations.end());
+  }
+  /// Whether the importer runs Event Mode, so that the terminal's data move
+  /// (FMI 3.0 eventModeUsed); false in the FMI 2.0 build.
+  [[nodiscard]] bool bus_connected() const { return bus_connected_; }
+
   /// Variable values by value reference.
   /// @throws std::out_of_range if the table has no such variable of the type
   ///         (a component programming error, never an importer input).
@@ -139,6 +156,8 @@ class Slave {
   std::filesystem::path resource_directory_;
   ValueStore values_;
   LogSink* log_sink_ = nullptr;
+  std::vector<std::uint8_t> bus_tx_;  ///< operations not yet collected
+  bool bus_connected_ = false;
 };
 
 /// The component's variable table. Each FMU defines this once.

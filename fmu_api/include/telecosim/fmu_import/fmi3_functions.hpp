@@ -45,6 +45,11 @@ struct Fmi3Functions {
   fmi3GetStringTYPE* get_string = nullptr;
   fmi3SetStringTYPE* set_string = nullptr;
   fmi3DoStepTYPE* do_step = nullptr;
+  fmi3UpdateDiscreteStatesTYPE* update_discrete_states = nullptr;
+  fmi3GetClockTYPE* get_clock = nullptr;
+  fmi3SetClockTYPE* set_clock = nullptr;
+  fmi3GetBinaryTYPE* get_binary = nullptr;
+  fmi3SetBinaryTYPE* set_binary = nullptr;
   fmi3GetFMUStateTYPE* get_fmu_state = nullptr;
   fmi3SetFMUStateTYPE* set_fmu_state = nullptr;
   fmi3FreeFMUStateTYPE* free_fmu_state = nullptr;
@@ -96,6 +101,11 @@ template <typename Lookup>
   take("fmi3GetString", f.get_string);
   take("fmi3SetString", f.set_string);
   take("fmi3DoStep", f.do_step);
+  take("fmi3UpdateDiscreteStates", f.update_discrete_states);
+  take("fmi3GetClock", f.get_clock);
+  take("fmi3SetClock", f.set_clock);
+  take("fmi3GetBinary", f.get_binary);
+  take("fmi3SetBinary", f.set_binary);
   if (can_get_and_set_state) {
     take("fmi3GetFMUState", f.get_fmu_state);
     take("fmi3SetFMUState", f.set_fmu_state);

@@ -31,6 +31,11 @@ struct InstanceOptions {
   /// Under Isolation::kProcess: the longest one call may take before its host
   /// process is killed and the call fails (fmi2Fatal, naming the function).
   double call_timeout_s = 60;
+  /// FMI 3.0: instantiate with eventModeUsed, so that the master drives the
+  /// FMU's bus terminals in Event Mode (the calls below). Without it an FMU
+  /// whose clocks all belong to FMI-LS-BUS terminals runs with them idle,
+  /// and one with other clocks is refused.
+  bool event_mode_used = false;
 };
 
 class Instance;
@@ -118,6 +123,22 @@ class Instance {
   /// fmi2GetRealStatus(fmi2LastSuccessfulTime), after a discarded step.
   [[nodiscard]] double last_successful_time() const;
 
+  // FMI 3.0 Event Mode, with InstanceOptions::event_mode_used (else these
+  // throw FmuError): the calls of FMI-LS-BUS direct communication.
+  /// Whether the last do_step returned eventHandlingNeeded.
+  [[nodiscard]] bool event_handling_needed() const;
+  void enter_event_mode();
+  void enter_step_mode();
+  /// fmi3UpdateDiscreteStates. @return discreteStatesNeedUpdate.
+  bool update_discrete_states();
+  /// fmi3GetClock of one output clock (reading lowers it).
+  [[nodiscard]] bool get_clock(std::uint32_t vr);
+  /// fmi3SetClock of one input clock.
+  void set_clock(std::uint32_t vr, bool active);
+  /// fmi3GetBinary of one variable, copied.
+  [[nodiscard]] std::vector<std::uint8_t> get_binary(std::uint32_t vr) const;
+  void set_binary(std::uint32_t vr, std::span<const std::uint8_t> value);
+
   /// The last messages logged (at most kLogCapacity).
   [[nodiscard]] const std::deque<LogRecord>& log() const { return log_; }
   /// The last message with status >= fmi2Warning, or "".
@@ -131,6 +152,8 @@ class Instance {
   /// allowed); remembers that the instance may no longer be terminated.
   fmi2Status check(fmi2Status status, const char* function, bool discard_allowed = false) const;
   void record(LogRecord record) const;
+  /// The FMI 3.0 instance, for the Event Mode calls. @throws FmuError otherwise.
+  [[nodiscard]] void* event_mode_instance(const char* function) const;
 
   std::shared_ptr<const Fmu> fmu_;
   std::string name_;

@@ -66,6 +66,15 @@ struct EventConfig {
   Origin origin;
 };
 
+/// An FMI-LS-BUS bus in direct communication (no bus simulation FMU): the
+/// bus terminals it joins, each "component.terminal". What one terminal
+/// sends, every other receives, at the bus point after the last of them
+/// stepped (docs/config.md, "buses").
+struct BusConfig {
+  std::vector<std::string> terminals;
+  Origin origin;
+};
+
 struct RecordConfig {
   std::filesystem::path file;          ///< empty: no recording
   std::vector<std::string> variables;  ///< patterns; empty = every output
@@ -102,6 +111,7 @@ struct Config {
   std::vector<ComponentConfig> components;
   std::vector<ConnectionConfig> connections;
   std::vector<EventConfig> events;
+  std::vector<BusConfig> buses;
   RecordConfig record;
   std::vector<MetricsConfig> metrics;
   ComparisonConfig comparison;

@@ -40,6 +40,22 @@ struct Assignment {
   Origin origin;
 };
 
+/// A bus terminal on a bus: its component and the value references of its
+/// FMI-LS-BUS members.
+struct BusTerminalRef {
+  std::size_t component = 0;
+  std::string name;  ///< "component.terminal"
+  std::uint32_t rx_data = 0;
+  std::uint32_t rx_clock = 0;
+  std::uint32_t tx_data = 0;
+  std::uint32_t tx_clock = 0;
+};
+
+struct Bus {
+  std::vector<BusTerminalRef> terminals;
+  Origin origin;
+};
+
 struct Component {
   std::string name;
   std::shared_ptr<const fmu_import::Fmu> fmu;
@@ -72,7 +88,8 @@ class System {
   ///   unknown components and variables: a pattern matching nothing or
   ///   patterns whose sets differ, a connection into a non-input or between
   ///   different types, an input connected twice, an event on a connected or
-  ///   non-Real input, an unparseable parameter value.
+  ///   non-Real input, an unparseable parameter value, a bus terminal the
+  ///   FMU does not have (or an FMI 2.0 FMU on a bus).
   /// FMUs come from `library` when given (else each System loads its own).
   explicit System(const Config& config, FmuLibrary* library = nullptr);
 
@@ -89,12 +106,16 @@ class System {
   [[nodiscard]] const std::vector<std::string>& warnings() const { return warnings_; }
   [[nodiscard]] const std::vector<VariableRef>& event_targets() const { return event_targets_; }
   [[nodiscard]] const std::vector<VariableRef>& recorded() const { return recorded_; }
+  /// The config's buses, their terminals resolved (their components run
+  /// with FMI 3.0 Event Mode).
+  [[nodiscard]] const std::vector<Bus>& buses() const { return buses_; }
 
   /// "component.variable" -> reference. @throws ConfigError at `origin`.
   [[nodiscard]] VariableRef resolve(const std::string& full_name, const Origin& origin) const;
 
  private:
   void resolve_connections();
+  void resolve_buses();
   void compute_order();
   std::vector<VariableRef> expand(const std::string& pattern, const Origin& origin,
                                   bool outputs_only, std::vector<std::string>* captures) const;
@@ -106,6 +127,7 @@ class System {
   std::vector<std::string> warnings_;
   std::vector<VariableRef> event_targets_;
   std::vector<VariableRef> recorded_;
+  std::vector<Bus> buses_;
 };
 
 }  // namespace telecosim::master
