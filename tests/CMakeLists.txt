@@ -141,10 +141,16 @@ telecosim_add_test(conformance_test
   LINK_LIBRARIES telecosim::fmu_import
   FMUS telehandler_can)
 
+telecosim_add_test(ls_bus_fmu_test
+  SOURCES hardware/ls_bus_fmu_test.cpp
+  LINK_LIBRARIES telecosim::master telecosim::hardware
+  FMUS telehandler_can telehandler_ecu first_order_lag)
+
 telecosim_add_test(hil_test
   SOURCES hardware/hil_test.cpp
   LINK_LIBRARIES telecosim::master telecosim::hardware telecosim::commissioning
-  FMUS telehandler_can telehandler_twin joint_controller reference first_order_lag)
+  FMUS telehandler_can telehandler_ecu telehandler_twin joint_controller reference
+    first_order_lag)
 add_dependencies(hil_test telecosim)
 target_compile_definitions(hil_test PRIVATE TELECOSIM_EXECUTABLE="$<TARGET_FILE:telecosim>"
   TELECOSIM_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"

@@ -226,25 +226,65 @@ TEST(TelehandlerCanFmu, BadBusesGetANamedErrorAtInitialisation) {
   EXPECT_NE(i.last_problem().find("no feedback on bus"), std::string::npos) << i.last_problem();
 }
 
+/// examples/hil_step_response_lsbus.yaml, changed as scenario() changes the
+/// socket one (the bus aside), so that the two runs can be compared.
+std::string lsbus_scenario(const TempDir& dir, const std::string& name, double stop_time_s) {
+  std::string s = example("hil_step_response_lsbus.yaml");
+  const std::string fmus = std::filesystem::path(TELECOSIM_TELEHANDLER_CAN_FMU).parent_path();
+  for (std::size_t at; (at = s.find("../build/default/fmus")) != std::string::npos;)
+    s.replace(at, 21, fmus);
+  replace_first(s, "gains_file: gains/table1.yaml",
+                "gains_file: " + std::string(TELECOSIM_EXAMPLES_DIR) + "/gains/table1.yaml");
+  replace_first(s, "../results/hil_step_response_lsbus.csv",
+                (dir.path() / (name + ".csv")).string());
+  replace_first(s, "stop_time_s: 12", "stop_time_s: " + std::to_string(stop_time_s));
+  replace_first(s, "variables: [", "variables: [plant.fault, ");
+  return dir.write(name + ".yaml", s).string();
+}
+
+/// Non-comment lines of an example.
+std::vector<std::string> example_lines(const std::string& file) {
+  std::vector<std::string> out;
+  std::stringstream in(example(file));
+  for (std::string line; std::getline(in, line);) {
+    const std::size_t first = line.find_first_not_of(' ');
+    if (first != std::string::npos && line[first] != '#') out.push_back(line);
+  }
+  return out;
+}
+
+/// The lines of `a` that `b` does not have.
+std::vector<std::string> only_in(const std::vector<std::string>& a,
+                                 const std::vector<std::string>& b) {
+  std::vector<std::string> out;
+  for (const auto& l : a)
+    if (std::find(b.begin(), b.end(), l) == b.end()) out.push_back(l);
+  return out;
+}
+
+TEST(HardwareInTheLoop, TheLsBusExampleSwapsTheSocketForTheEcuFmuOnABus) {
+  const auto socket = example_lines("hil_step_response.yaml");
+  const auto lsbus = example_lines("hil_step_response_lsbus.yaml");
+  EXPECT_EQ(only_in(socket, lsbus),
+            (std::vector<std::string>{
+                "  order: [ref, plant, ctrl]", "    fmu: ../build/default/fmus/telehandler_can.fmu",
+                "    parameters: {bus: \"unix:/tmp/telecosim-vbus.sock\", lockstep: true, "
+                "command_period_s: 0.01}",
+                "  file: ../results/hil_step_response.csv"}));
+  EXPECT_EQ(only_in(lsbus, socket),
+            (std::vector<std::string>{
+                "  order: [ref, plant, ecu, ctrl]  # the bus point after ecu: ctrl sees the answer",
+                "    fmu: ../build/default/fmus/fmi3/telehandler_can.fmu",
+                "    parameters: {bus: ls-bus, lockstep: true, command_period_s: 0.01}",
+                "  ecu:", "    fmu: ../build/default/fmus/fmi3/telehandler_ecu.fmu",
+                "    parameters: {step_s: 0.01}", "buses:", "  - [plant.CAN, ecu.CAN]",
+                "  file: ../results/hil_step_response_lsbus.csv"}));
+}
+
 TEST(HardwareInTheLoop, TheExampleSwapsOnlyThePlant) {
-  // Non-comment lines of the two examples that differ.
-  auto lines = [](const std::string& text) {
-    std::vector<std::string> out;
-    std::stringstream in(text);
-    for (std::string line; std::getline(in, line);) {
-      if (line.find_first_not_of(' ') != std::string::npos &&
-          line[line.find_first_not_of(' ')] != '#')
-        out.push_back(line);
-    }
-    return out;
-  };
-  const auto twin = lines(example("step_response.yaml"));
-  const auto hil = lines(example("hil_step_response.yaml"));
-  std::vector<std::string> only_twin, only_hil;
-  for (const auto& l : twin)
-    if (std::find(hil.begin(), hil.end(), l) == hil.end()) only_twin.push_back(l);
-  for (const auto& l : hil)
-    if (std::find(twin.begin(), twin.end(), l) == twin.end()) only_hil.push_back(l);
+  const auto twin = example_lines("step_response.yaml");
+  const auto hil = example_lines("hil_step_response.yaml");
+  const std::vector<std::string> only_twin = only_in(twin, hil), only_hil = only_in(hil, twin);
   EXPECT_EQ(only_twin,
             (std::vector<std::string>{"    fmu: ../build/default/fmus/telehandler_twin.fmu",
                                       "  file: ../results/step_response.csv"}));
@@ -274,6 +314,27 @@ struct Rig {
   // Connected and its encoders announced: a host started now finds it.
   Process ecu{{TELECOSIM_EXECUTABLE, "ecu", "--bus", "unix:" + bus}, "/dev/null", "virtual ECU on"};
 };
+
+TEST(HardwareInTheLoop, TheLsBusRunEqualsTheSocketRunBitForBit) {
+  // The same protocol, the same lockstep, the same ECU core: only the
+  // transport differs (Binary operations in Event Mode instead of frames on
+  // a socket), so every recorded value is the same double.
+  Rig rig;
+  Process socket({TELECOSIM_EXECUTABLE, "run", scenario(rig.dir, "hil", "unix:" + rig.bus, 12)});
+  const std::string log = (rig.dir.path() / "lsbus.log").string();
+  Process lsbus({TELECOSIM_EXECUTABLE, "run", lsbus_scenario(rig.dir, "lsbus", 12)}, log);
+  ASSERT_EQ(socket.wait(), 0);
+  ASSERT_EQ(lsbus.wait(), 0) << std::ifstream(log).rdbuf();
+  const master::CsvTable x = master::read_csv(rig.dir.path() / "hil.csv");
+  const master::CsvTable y = master::read_csv(rig.dir.path() / "lsbus.csv");
+  ASSERT_EQ(x.rows(), 1201u);
+  ASSERT_EQ(x.names, y.names);
+  ASSERT_EQ(x.rows(), y.rows());
+  for (std::size_t c = 0; c < x.columns.size(); ++c)
+    for (std::size_t r = 0; r < x.rows(); ++r)
+      ASSERT_EQ(x.columns[c][r], y.columns[c][r]) << x.names[c] << " row " << r;
+  EXPECT_GT(y.column("plant.q.slew").back(), 0.15);  // it did follow the step
+}
 
 TEST(HardwareInTheLoop, StepScenarioMatchesTheTwinWithinTheProtocolResolution) {
   Rig rig;
