@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Real-time factor of the hardware-in-the-loop lockstep run (telecosim vbus +
-# telecosim ecu + telehandler_can.fmu) next to the same step scenario on
+# telecosim ecu + telehandler_can.fmu) and of the same run as pure FMI 3.0
+# co-simulation over FMI-LS-BUS (telehandler_can.fmu + telehandler_ecu.fmu,
+# examples/hil_step_response_lsbus.yaml), next to the same step scenario on
 # telehandler_twin.fmu directly. Usage: bench/hil_bench.sh [build-dir] [runs]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -24,7 +26,8 @@ for ((i = 1; i <= runs; ++i)); do
   hil=$(wall "$root/examples/hil_step_response.yaml")
   kill $ecu
   wait $ecu 2>/dev/null || true
-  awk -v d="$direct" -v h="$hil" 'BEGIN {
-    printf "12 s step scenario: direct twin %.3f s wall (%.0fx real time), HIL lockstep %.3f s (%.0fx)\n",
-           d, 12 / d, h, 12 / h }'
+  lsbus=$(wall "$root/examples/hil_step_response_lsbus.yaml")
+  awk -v d="$direct" -v h="$hil" -v l="$lsbus" 'BEGIN {
+    printf "12 s step scenario: direct twin %.3f s wall (%.0fx real time), HIL lockstep %.3f s (%.0fx), LS-BUS HIL %.3f s (%.0fx)\n",
+           d, 12 / d, h, 12 / h, l, 12 / l }'
 done
