@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <sstream>
 #include <string>
@@ -60,8 +61,10 @@ struct Ecu {
     fmi3Float64 next = -1;
     const fmi3Status s = h.f().update_discrete_states(h.instance, &need, &terminate, &nominals,
                                                       &values, &next_defined, &next);
-    EXPECT_FALSE(need);  // one update settles what the terminal delivered
-    EXPECT_FALSE(next_defined);
+    if (s == fmi3OK) {
+      EXPECT_FALSE(need);  // one update settles what the terminal delivered
+      EXPECT_FALSE(next_defined);
+    }
     return s;
   }
   int integer(const char* name) {
@@ -200,6 +203,63 @@ TEST(TelehandlerEcuFmu, BusCallsOutsideTheirModesAreRefusedNamed) {
     ASSERT_EQ(h.f().enter_initialization_mode(h.instance, fmi3False, 0, 0, fmi3False, 0), fmi3OK);
     EXPECT_EQ(h.f().exit_initialization_mode(h.instance), fmi3Error);
     EXPECT_TRUE(h.logged("the CAN bus terminal is not connected"));
+  }
+}
+
+// Where each Event Mode function may be called (FMI 3.0 section 4.2, the
+// Co-Simulation state machine with Event Mode): each call on a fresh
+// instance brought to the state.
+TEST(TelehandlerEcuFmu, EventModeFunctionsAreAcceptedExactlyInTheirStates) {
+  enum State { kInstantiated, kInitialization, kEvent, kStep, kTerminated };
+  Ecu ecu;
+  Fmi3Harness& h = ecu.h;
+  auto bring_to = [&](State s) {
+    h.f().free_instance(h.instance);
+    h.instance = h.make("state", h.token().c_str(), true);
+    if (s == kInstantiated) return;
+    ASSERT_EQ(h.f().enter_initialization_mode(h.instance, fmi3False, 0, 0, fmi3False, 0), fmi3OK);
+    if (s == kInitialization) return;
+    ASSERT_EQ(h.f().exit_initialization_mode(h.instance), fmi3OK);
+    if (s == kEvent) return;
+    ASSERT_EQ(h.f().enter_step_mode(h.instance), fmi3OK);
+    if (s == kStep) return;
+    ASSERT_EQ(h.f().terminate(h.instance), fmi3OK);
+  };
+  const std::vector<std::pair<const char*, std::function<fmi3Status()>>> calls{
+      {"fmi3EnterEventMode", [&] { return h.f().enter_event_mode(h.instance); }},
+      {"fmi3EnterStepMode", [&] { return h.f().enter_step_mode(h.instance); }},
+      {"fmi3UpdateDiscreteStates", [&] { return ecu.update(); }},
+      {"fmi3GetClock",
+       [&] {
+         fmi3Clock c = fmi3ClockInactive;
+         return h.f().get_clock(h.instance, &ecu.tx_clock, 1, &c);
+       }},
+      {"fmi3SetClock",
+       [&] {
+         const fmi3Clock c = fmi3ClockActive;
+         return h.f().set_clock(h.instance, &ecu.rx_clock, 1, &c);
+       }},
+      {"fmi3SetBinary",
+       [&] {
+         const std::size_t size = kSync.size();
+         const fmi3Binary data = kSync.data();
+         return h.f().set_binary(h.instance, &ecu.rx_data, 1, &size, &data, 1);
+       }},
+  };
+  // Step Mode for entering Event Mode, Event Mode for everything else.
+  for (const auto& [function, call] : calls) {
+    const State allowed = std::string(function) == "fmi3EnterEventMode" ? kStep : kEvent;
+    for (State s : {kInstantiated, kInitialization, kEvent, kStep, kTerminated}) {
+      bring_to(s);
+      EXPECT_EQ(call(), s == allowed ? fmi3OK : fmi3Error) << function << " in state " << s;
+    }
+  }
+  // Tx_Data can be read in every state, as every variable.
+  for (State s : {kInstantiated, kInitialization, kEvent, kStep, kTerminated}) {
+    bring_to(s);
+    std::size_t size = 1;
+    fmi3Binary value = nullptr;
+    EXPECT_EQ(h.f().get_binary(h.instance, &ecu.tx_data, 1, &size, &value, 1), fmi3OK) << s;
   }
 }
 
