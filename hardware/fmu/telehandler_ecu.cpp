@@ -176,7 +176,7 @@ std::vector<Variable> variables() {
                                 "J1939 address of the machine's gateway"));
   v.push_back(string_parameter("payload_schedule", kPayload, "",
                                "TIME:KG[,TIME:KG...]: loads hooked on after the first enabling"));
-  v.push_back(string_parameter("urdf_file", kUrdf, "", "URDF of the machine; empty = resources/"));
+  v.push_back(string_parameter("urdf_file", kUrdf, "", "URDF of the machine; empty = resources/telehandler.urdf"));
   v.push_back(string_parameter("parameter_file", kParameters, "",
                                "axis parameters (YAML); empty = resources/telehandler.yaml"));
   return v;

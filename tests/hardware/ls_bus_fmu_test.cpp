@@ -20,6 +20,7 @@
 #include "telecosim/fmu_import/fmu.hpp"
 #include "telecosim/hardware/ls_bus_can.hpp"
 #include "telecosim/master/config.hpp"
+#include "telecosim/master/execution.hpp"
 #include "telecosim/master/system.hpp"
 
 namespace telecosim::test {
@@ -343,6 +344,25 @@ TEST(Buses, BadBusesAreNamedWithTheirLine) {
   EXPECT_THAT(system_error(bus_config(TELECOSIM_TELEHANDLER_CAN_FMI3_FMU,
                                       "connections:\n  - plant.CAN.Tx_Data -> ecu.CAN.Rx_Data\n")),
               HasSubstr("between the bus terminals in buses:"));
+}
+
+TEST(Buses, AnEcuThatDoesNotAnswerTheHostStopsTheRunNamingTheMissingFeedback) {
+  // The ECU answers as gateway 0x81, the host listens to 0x80: every frame
+  // arrives, none is the gateway's, so bring-up never completes.
+  TempDir dir;
+  master::System system(master::load_config(
+      dir.write("c.yaml",
+                "simulation: {stop_time_s: 0.1, step_size_s: 0.01}\n"
+                "components:\n"
+                "  plant: {fmu: " TELECOSIM_TELEHANDLER_CAN_FMI3_FMU
+                ", parameters: {bus: ls-bus, lockstep: true, command_period_s: 0.01, "
+                "startup_timeout_s: 0.2}}\n"
+                "  ecu: {fmu: " TELECOSIM_TELEHANDLER_ECU_FMI3_FMU
+                ", parameters: {gateway_address: 129}}\n"
+                "buses:\n  - [plant.CAN, ecu.CAN]\n")));
+  const master::RunReport report = master::run(system);
+  EXPECT_FALSE(report.ok);
+  EXPECT_THAT(report.error, HasSubstr("no feedback on the LS-BUS terminal within 20 cycles"));
 }
 
 }  // namespace
