@@ -104,6 +104,10 @@ TEST(TelehandlerEcuFmu, DescribesOneLsBusCanTerminalAndItsManifest) {
   EXPECT_THAT(text.str(), HasSubstr("fmi-ls:fmi-ls-name=\"org.fmi-standard.fmi-ls-bus\""));
   EXPECT_THAT(text.str(), HasSubstr("fmi-ls:fmi-ls-version=\"1.0.0\""));
   EXPECT_THAT(text.str(), HasSubstr("isBusSimulationFMU=\"false\""));
+  // fmi3LayeredStandardBusManifest.xsd (LS-BUS 1.0.0) fixes the description's text.
+  EXPECT_THAT(text.str(), HasSubstr("fmi-ls:fmi-ls-description=\"Layered Standard for the "
+                                    "simulation of bus communication on a Physical Signal "
+                                    "Abstraction or Network Abstraction based level.\""));
   // The host's FMI 2.0 build stays without any of it.
   const auto can2 = fmu_import::Fmu::load(TELECOSIM_TELEHANDLER_CAN_FMU);
   EXPECT_TRUE(can2->terminals().empty());

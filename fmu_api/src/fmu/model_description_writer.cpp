@@ -381,8 +381,10 @@ std::string write_ls_bus_manifest(const ModelDefinition& d) {
   root.append_attribute("xmlns:fmi-ls") = "http://fmi-standard.org/fmi-ls-manifest";
   root.append_attribute("fmi-ls:fmi-ls-name") = "org.fmi-standard.fmi-ls-bus";
   root.append_attribute("fmi-ls:fmi-ls-version") = "1.0.0";
+  // The text the LS-BUS 1.0.0 manifest schema fixes for this attribute.
   root.append_attribute("fmi-ls:fmi-ls-description") =
-      "FMI-LS-BUS CAN: a network FMU with one Bus Terminal, no bus simulation inside";
+      "Layered Standard for the simulation of bus communication on a Physical Signal "
+      "Abstraction or Network Abstraction based level.";
   root.append_attribute("isBusSimulationFMU") = "false";
   return to_text(doc);
 }
