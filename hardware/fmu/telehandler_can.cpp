@@ -41,6 +41,7 @@
 #include "telecosim/contract/axis_contract.hpp"
 #include "telecosim/fmu/slave.hpp"
 #include "telecosim/hardware/can_channel.hpp"
+#include "telecosim/hardware/j1939_id.hpp"
 #include "telecosim/hardware/ls_bus_can.hpp"
 #include "telecosim/hardware/telehandler_host.hpp"
 
@@ -96,8 +97,9 @@ class TelehandlerCan final : public Slave {
     }
     period_us_ = static_cast<std::uint32_t>(std::lround(period_s * 1e6));
     hw::TelehandlerHostConfig config;
-    config.gateway.addresses.host = address(kHostAddress, "host_address");
-    config.gateway.addresses.gateway = address(kGatewayAddress, "gateway_address");
+    config.gateway.addresses.host = hw::j1939_address(integer(kHostAddress), "host_address");
+    config.gateway.addresses.gateway =
+        hw::j1939_address(integer(kGatewayAddress), "gateway_address");
     config.gateway.command_period_us = period_us_;
     config.gateway.feedback_timeout_us =
         static_cast<std::uint32_t>(std::lround(real(kFeedbackTimeout) * 1e6));
@@ -354,15 +356,6 @@ class TelehandlerCan final : public Slave {
 
   static Clock::duration seconds(double s) {
     return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
-  }
-
-  std::uint8_t address(fmi2ValueReference vr, const char* name) {
-    const int v = integer(vr);
-    if (v < 0 || v > 253) {
-      throw std::invalid_argument(std::string(name) + " = " + std::to_string(v) +
-                                  " is not a J1939 address (0..253)");
-    }
-    return static_cast<std::uint8_t>(v);
   }
 
   void send(const hw::CanMessage& m) {

@@ -23,6 +23,7 @@
 
 #include "telecosim/contract/axis_contract.hpp"
 #include "telecosim/fmu/slave.hpp"
+#include "telecosim/hardware/j1939_id.hpp"
 #include "telecosim/hardware/ls_bus_can.hpp"
 #include "telecosim/hardware/virtual_ecu.hpp"
 
@@ -61,8 +62,8 @@ class TelehandlerEcu final : public Slave {
       throw std::invalid_argument(
           "command_timeout_s = " + std::to_string(config.command_timeout_s) + " must be positive");
     }
-    config.addresses.host = address(kHostAddress, "host_address");
-    config.addresses.gateway = address(kGatewayAddress, "gateway_address");
+    config.addresses.host = hw::j1939_address(integer(kHostAddress), "host_address");
+    config.addresses.gateway = hw::j1939_address(integer(kGatewayAddress), "gateway_address");
     try {
       config.payload = hw::parse_payload_schedule(string(kPayload));
     } catch (const std::exception& e) {
@@ -71,8 +72,8 @@ class TelehandlerEcu final : public Slave {
     std::array<double, hw::kAxisCount> pose{};
     for (std::size_t a = 0; a < kAxes.size(); ++a) pose[a] = real(axis_contract::at(kInitial, a));
     ecu_ = std::make_unique<hw::VirtualEcu>(
-        hw::load_twin(resource(kUrdf, "telehandler.urdf"),
-                      resource(kParameters, "telehandler.yaml"), pose),
+        hw::load_twin(file_or_resource(kUrdf, "telehandler.urdf"),
+                      file_or_resource(kParameters, "telehandler.yaml"), pose),
         config);
     send(ecu_->boot());
     write_outputs();
@@ -100,25 +101,6 @@ class TelehandlerEcu final : public Slave {
   void DoReset() override { ecu_.reset(); }
 
  private:
-  std::filesystem::path resource(fmi2ValueReference vr, const char* fallback) {
-    const std::string& given = string(vr);
-    if (!given.empty()) return given;
-    if (resource_directory().empty()) {
-      throw std::runtime_error(std::string("no resource location: set ") +
-                               (vr == kUrdf ? "urdf_file" : "parameter_file"));
-    }
-    return resource_directory() / fallback;
-  }
-
-  std::uint8_t address(fmi2ValueReference vr, const char* name) {
-    const int v = integer(vr);
-    if (v < 0 || v > 253) {
-      throw std::invalid_argument(std::string(name) + " = " + std::to_string(v) +
-                                  " is not a J1939 address (0..253)");
-    }
-    return static_cast<std::uint8_t>(v);
-  }
-
   void send(const std::vector<hw::CanMessage>& frames) {
     if (frames.empty()) return;
     std::vector<hw::ls_bus::Operation> ops;
@@ -176,7 +158,8 @@ std::vector<Variable> variables() {
                                 "J1939 address of the machine's gateway"));
   v.push_back(string_parameter("payload_schedule", kPayload, "",
                                "TIME:KG[,TIME:KG...]: loads hooked on after the first enabling"));
-  v.push_back(string_parameter("urdf_file", kUrdf, "", "URDF of the machine; empty = resources/telehandler.urdf"));
+  v.push_back(string_parameter("urdf_file", kUrdf, "",
+                               "URDF of the machine; empty = resources/telehandler.urdf"));
   v.push_back(string_parameter("parameter_file", kParameters, "",
                                "axis parameters (YAML); empty = resources/telehandler.yaml"));
   return v;

@@ -1,5 +1,7 @@
 #include "telecosim/hardware/j1939_id.hpp"
 
+#include <stdexcept>
+
 namespace telecosim::hardware {
 
 std::uint32_t J1939Id::pack() const {
@@ -23,6 +25,14 @@ std::optional<J1939Id> J1939Id::unpack(std::uint32_t id) {
     j.pgn = pgn_bits;
   }
   return j;
+}
+
+std::uint8_t j1939_address(int value, const std::string& what) {
+  if (value < 0 || value > 253) {
+    throw std::invalid_argument(what + " = " + std::to_string(value) +
+                                " is not a J1939 address (0..253)");
+  }
+  return static_cast<std::uint8_t>(value);
 }
 
 }  // namespace telecosim::hardware

@@ -122,21 +122,11 @@ class TelehandlerTwin final : public Slave {
   }
 
  private:
-  std::filesystem::path resource(fmi2ValueReference vr, const char* fallback) {
-    const std::string& given = string(vr);
-    if (!given.empty()) return given;
-    if (resource_directory().empty()) {
-      throw std::runtime_error(std::string("no resource location: set ") +
-                               (vr == kUrdfFile ? "urdf_file" : "parameter_file"));
-    }
-    return resource_directory() / fallback;
-  }
-
   void build() {
-    pl::RobotDescription robot = pl::load_urdf(resource(kUrdfFile, "telehandler.urdf"));
+    pl::RobotDescription robot = pl::load_urdf(file_or_resource(kUrdfFile, "telehandler.urdf"));
     const pl::RobotDescription& r = robot;
     pl::TwinParameters p = pl::load_twin_parameters(
-        resource(kParameterFile, "telehandler.yaml"), [&](const std::string& joint) {
+        file_or_resource(kParameterFile, "telehandler.yaml"), [&](const std::string& joint) {
           const auto j = r.find_joint(joint);
           if (!j) throw std::runtime_error("the URDF has no joint '" + joint + "'");
           return r.joints[*j].type != pl::JointType::kPrismatic;

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <stdexcept>
+#include <string>
 #include <string_view>
 
 #include "telecosim/hardware/crc8.hpp"
@@ -46,6 +48,20 @@ TEST(J1939Id, RoundTripsEveryField) {
       id.destination = 0xFF;
     }
     ASSERT_EQ(J1939Id::unpack(id.pack()), id);
+  }
+}
+
+TEST(J1939Id, NodeAddressesAreZeroTo253AndOthersAreNamed) {
+  EXPECT_EQ(j1939_address(0, "host_address"), 0);
+  EXPECT_EQ(j1939_address(253, "host_address"), 253);
+  for (int bad : {-1, 254, 255, 256}) {  // 254 is the null address, 255 global
+    try {
+      (void)j1939_address(bad, "gateway_address");
+      ADD_FAILURE() << bad << " accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_EQ(std::string(e.what()),
+                "gateway_address = " + std::to_string(bad) + " is not a J1939 address (0..253)");
+    }
   }
 }
 

@@ -36,6 +36,16 @@ void Slave::DoSaveState(StateWriter&) const {}
 void Slave::DoLoadState(StateReader&) {}
 void Slave::DoBusReceive(std::span<const std::uint8_t>) {}
 
+std::filesystem::path Slave::file_or_resource(fmi2ValueReference vr, const char* fallback) const {
+  const std::string& given = values_.strings[slot(VariableType::kString, vr)];
+  if (!given.empty()) return given;
+  if (resource_directory_.empty()) {
+    const std::int32_t index = info_.index_of(VariableType::kString, vr);
+    throw std::runtime_error("no resource location: set " + info_.variables()[index].name);
+  }
+  return resource_directory_ / fallback;
+}
+
 void Slave::log(fmi2Status status, std::string_view category, std::string_view message) const {
   if (log_sink_ != nullptr) log_sink_->log(status, category, message);
 }

@@ -143,6 +143,13 @@ class Slave {
     return values_.strings[slot(VariableType::kString, vr)];
   }
 
+  /// The file the String parameter `vr` names or, when it is empty, the
+  /// packaged `resources/<fallback>`.
+  /// @throws std::runtime_error naming the parameter if it is empty and the
+  ///         importer gave no resource location.
+  [[nodiscard]] std::filesystem::path file_or_resource(fmi2ValueReference vr,
+                                                       const char* fallback) const;
+
   /// Log through the importer's logger. Messages with status >= fmi2Warning
   /// always pass; fmi2OK messages only when `category` is enabled.
   void log(fmi2Status status, std::string_view category, std::string_view message) const;

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 
 namespace telecosim::hardware {
 
@@ -24,6 +25,10 @@ struct J1939Id {
   [[nodiscard]] static std::optional<J1939Id> unpack(std::uint32_t id);
   friend bool operator==(const J1939Id&, const J1939Id&) = default;
 };
+
+/// `value` as a J1939 node address (0..253: 254 is the null address, 255
+/// global). @throws std::invalid_argument naming `what` otherwise.
+[[nodiscard]] std::uint8_t j1939_address(int value, const std::string& what);
 
 /// Proprietary A (PDU1, destination-specific) and the start of proprietary B
 /// (PDU2, broadcast, 0xFF00 + group extension).
