@@ -328,11 +328,7 @@ TEST(HardwareInTheLoop, TheLsBusRunEqualsTheSocketRunBitForBit) {
   const master::CsvTable x = master::read_csv(rig.dir.path() / "hil.csv");
   const master::CsvTable y = master::read_csv(rig.dir.path() / "lsbus.csv");
   ASSERT_EQ(x.rows(), 1201u);
-  ASSERT_EQ(x.names, y.names);
-  ASSERT_EQ(x.rows(), y.rows());
-  for (std::size_t c = 0; c < x.columns.size(); ++c)
-    for (std::size_t r = 0; r < x.rows(); ++r)
-      ASSERT_EQ(x.columns[c][r], y.columns[c][r]) << x.names[c] << " row " << r;
+  test::expect_bit_identical(x, y, "the two runs");
   EXPECT_GT(y.column("plant.q.slew").back(), 0.15);  // it did follow the step
 }
 
@@ -460,11 +456,7 @@ TEST(HardwareInTheLoop, APausedEcuStallsTheLockstepRunWithoutChangingIt) {
   const master::CsvTable x = master::read_csv(steady.dir.path() / "hil.csv");
   const master::CsvTable y = master::read_csv(paused.dir.path() / "hil.csv");
   ASSERT_EQ(x.rows(), 1201u);
-  ASSERT_EQ(x.names, y.names);
-  ASSERT_EQ(x.rows(), y.rows());
-  for (std::size_t c = 0; c < x.columns.size(); ++c)
-    for (std::size_t r = 0; r < x.rows(); ++r)
-      ASSERT_EQ(x.columns[c][r], y.columns[c][r]) << x.names[c] << " row " << r;
+  test::expect_bit_identical(x, y, "the two runs");
 }
 
 TEST(HardwareInTheLoop, AKilledEcuFaultsCommandsNeutralAndKeepsTheResults) {

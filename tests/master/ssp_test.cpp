@@ -22,6 +22,7 @@ namespace telecosim::master {
 namespace {
 
 namespace fs = std::filesystem;
+using test::expect_bit_identical;
 using test::TempDir;
 
 std::string slurp(const fs::path& p) {
@@ -59,20 +60,6 @@ CsvTable run_to_table(const Config& c) {
   const RunReport report = run(system, options);
   EXPECT_TRUE(report.ok) << report.error;
   return table;
-}
-
-void expect_bit_identical(const CsvTable& a, const CsvTable& b, const std::string& what) {
-  ASSERT_EQ(a.names, b.names) << what;
-  ASSERT_EQ(a.columns.size(), b.columns.size()) << what;
-  ASSERT_GT(a.rows(), 1u) << what;
-  for (std::size_t k = 0; k < a.columns.size(); ++k) {
-    ASSERT_EQ(a.columns[k].size(), b.columns[k].size()) << what;
-    for (std::size_t r = 0; r < a.columns[k].size(); ++r) {
-      ASSERT_EQ(std::bit_cast<std::uint64_t>(a.columns[k][r]),
-                std::bit_cast<std::uint64_t>(b.columns[k][r]))
-          << what << " " << a.names[k] << " row " << r;
-    }
-  }
 }
 
 TEST(Ssp, EveryExampleRoundTripsBitIdentically) {

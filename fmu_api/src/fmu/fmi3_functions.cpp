@@ -248,14 +248,20 @@ class Fmi3Instance final : public SlaveHost {
     return info().definition().bus_terminal->name + kMember[static_cast<std::size_t>(m)];
   }
 
+  bool check_binary_counts(const char* function, const void* vr, std::size_t nvr, const void* sizes,
+                           const void* values, std::size_t n_values) {
+    if (!check_counts(function, vr, nvr, values, n_values)) return false;
+    if (nvr > 0 && sizes == nullptr) {
+      log_error(function, "valueSizes is NULL");
+      return false;
+    }
+    return true;
+  }
+
   fmi2Status get_binary(const fmi3ValueReference vr[], std::size_t nvr, std::size_t sizes[],
                         fmi3Binary values[], std::size_t n_values) {
     constexpr const char* kFn = "fmi3GetBinary";
-    if (!check_counts(kFn, vr, nvr, values, n_values)) return fmi2Error;
-    if (nvr > 0 && sizes == nullptr) {
-      log_error(kFn, "valueSizes is NULL");
-      return fmi2Error;
-    }
+    if (!check_binary_counts(kFn, vr, nvr, sizes, values, n_values)) return fmi2Error;
     for (std::size_t i = 0; i < nvr; ++i) {
       const std::optional<BusMember> m = bus_member(vr[i]);
       if (m != BusMember::kRxData && m != BusMember::kTxData) {
@@ -272,11 +278,7 @@ class Fmi3Instance final : public SlaveHost {
   fmi2Status set_binary(const fmi3ValueReference vr[], std::size_t nvr, const std::size_t sizes[],
                         const fmi3Binary values[], std::size_t n_values) {
     constexpr const char* kFn = "fmi3SetBinary";
-    if (!check_counts(kFn, vr, nvr, values, n_values)) return fmi2Error;
-    if (nvr > 0 && sizes == nullptr) {
-      log_error(kFn, "valueSizes is NULL");
-      return fmi2Error;
-    }
+    if (!check_binary_counts(kFn, vr, nvr, sizes, values, n_values)) return fmi2Error;
     for (std::size_t i = 0; i < nvr; ++i) {
       const std::optional<BusMember> m = bus_member(vr[i]);
       if (m != BusMember::kRxData) {

@@ -159,30 +159,31 @@ void add_bus_terminal_variables(pugi::xml_node vars, const BusTerminal& t,
                                 std::size_t variable_count) {
   constexpr const char* kMime = "application/org.fmi-standard.fmi-ls-bus.can; version=\"1.0.0\"";
   auto vr = [&](BusMember m) { return fmi3_bus_value_reference(variable_count, m); };
-  auto binary = [&](const char* member, BusMember self, BusMember clock, const char* causality,
+  // What every member has: name, value reference, description, causality.
+  auto member = [&](const char* type, const char* name, BusMember self, const char* causality,
                     const char* description) {
-    pugi::xml_node b = vars.append_child("Binary");
-    b.append_attribute("name") = (t.name + "." + member).c_str();
-    b.append_attribute("valueReference") = vr(self);
-    b.append_attribute("description") = description;
-    b.append_attribute("causality") = causality;
-    b.append_attribute("variability") = "discrete";
-    if (std::string_view(causality) == "output") b.append_attribute("initial") = "calculated";
+    pugi::xml_node m = vars.append_child(type);
+    m.append_attribute("name") = (t.name + "." + name).c_str();
+    m.append_attribute("valueReference") = vr(self);
+    m.append_attribute("description") = description;
+    m.append_attribute("causality") = causality;
+    m.append_attribute("variability") = "discrete";
+    return m;
+  };
+  auto binary = [&](const char* name, BusMember self, BusMember clock, const char* causality,
+                    const char* description) {
+    pugi::xml_node b = member("Binary", name, self, causality, description);
+    const bool input = std::string_view(causality) == "input";
+    if (!input) b.append_attribute("initial") = "calculated";
     b.append_attribute("clocks") = vr(clock);
     b.append_attribute("mimeType") = kMime;
     b.append_attribute("maxSize") = 65536;
-    if (std::string_view(causality) == "input")
-      b.append_child("Start").append_attribute("value") = "";
+    if (input) b.append_child("Start").append_attribute("value") = "";
   };
-  auto clock = [&](const char* member, BusMember self, const char* causality,
+  auto clock = [&](const char* name, BusMember self, const char* causality,
                    const char* description) {
-    pugi::xml_node c = vars.append_child("Clock");
-    c.append_attribute("name") = (t.name + "." + member).c_str();
-    c.append_attribute("valueReference") = vr(self);
-    c.append_attribute("description") = description;
-    c.append_attribute("causality") = causality;
-    c.append_attribute("variability") = "discrete";
-    c.append_attribute("intervalVariability") = "triggered";
+    member("Clock", name, self, causality, description).append_attribute("intervalVariability") =
+        "triggered";
   };
   binary("Rx_Data", BusMember::kRxData, BusMember::kRxClock, "input",
          "LS-BUS CAN operations received (Rx_Clock active)");
