@@ -225,7 +225,9 @@ class TelehandlerCan final : public Slave {
     channel_.reset();
     outbox_.clear();
     cycle_open_ = false;
+    ls_bus_ = false;
     phase_ = Phase::kBringUp;
+    bring_up_cycles_ = cycles_left_ = malformed_operations_ = 0;
   }
 
   /// LS-BUS: the frames of the ECU, each step of the protocol that they
