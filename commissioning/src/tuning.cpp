@@ -368,6 +368,15 @@ double Tuner::trial_objective(std::size_t k,
       continue;
     }
     const RunOutcome& bound = training_bound_[s][k];
+    if (w.scenario_iae != 0) {
+      double iae = 0, bound_iae = 0;
+      for (std::size_t a : scored_axes_[s]) {
+        iae += r.axes[a].iae;
+        bound_iae += bound.ok ? bound.axes[a].iae : 0.0;
+      }
+      const double floor = config_.error_floor * T * static_cast<double>(scored_axes_[s].size());
+      if (!scored_axes_[s].empty()) j += w.scenario_iae * iae / std::max(bound_iae, floor);
+    }
     for (std::size_t a = 0; a < r.axes.size(); ++a) {
       const AxisOutcome& o = r.axes[a];
       const double normaliser =
@@ -429,8 +438,8 @@ std::string Tuner::gains_yaml(const std::vector<double>& gains, const std::strin
   for (std::string line; std::getline(lines, line);) out << "# " << line << "\n";
   const std::vector<std::string> names =
       config_.algorithm == "pid"
-          ? std::vector<std::string>{"kp", "ki", "kd"}
-          : std::vector<std::string>{"kp", "ki", "kd", "lambda", "mu", "kpred"};
+          ? std::vector<std::string>{"kp", "ki", "kd", "u_max"}
+          : std::vector<std::string>{"kp", "ki", "kd", "lambda", "mu", "kpred", "u_max"};
   out << config_.algorithm << ":\n";
   for (const char* axis : {"slew", "luff", "extension", "fork", "basket", "crane", "winch"}) {
     out << "  " << axis << ": {";

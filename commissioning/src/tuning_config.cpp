@@ -11,8 +11,8 @@ namespace {
 using master::ConfigError;
 using master::Reader;
 
-const std::set<std::string> kPidGains{"kp", "ki", "kd"};
-const std::set<std::string> kFopidGains{"kp", "ki", "kd", "lambda", "mu", "kpred"};
+const std::set<std::string> kPidGains{"kp", "ki", "kd", "u_max"};
+const std::set<std::string> kFopidGains{"kp", "ki", "kd", "lambda", "mu", "kpred", "u_max"};
 const std::set<std::string> kAxisNames{"slew",   "luff",  "extension", "fork",
                                        "basket", "crane", "winch"};
 
@@ -140,13 +140,14 @@ TuningConfig load_tuning_config(const std::filesystem::path& path,
     if (const YAML::Node w = o["weights"]) {
       r.keys(w, "objective.weights",
              {"iae", "overshoot", "settling_time", "total_variation", "saturated_fraction",
-              "limit_cycle"});
+              "limit_cycle", "scenario_iae"});
       ObjectiveWeights& ow = c.weights;
       for (auto [key, target] : {std::pair{"iae", &ow.iae}, std::pair{"overshoot", &ow.overshoot},
                                  std::pair{"settling_time", &ow.settling_time},
                                  std::pair{"total_variation", &ow.total_variation},
                                  std::pair{"saturated_fraction", &ow.saturated_fraction},
-                                 std::pair{"limit_cycle", &ow.limit_cycle}}) {
+                                 std::pair{"limit_cycle", &ow.limit_cycle},
+                                 std::pair{"scenario_iae", &ow.scenario_iae}}) {
         if (const YAML::Node v = w[key]) {
           *target = r.number(v, key);
           if (*target < 0) r.fail(v, std::string("weight '") + key + "' must be >= 0");

@@ -14,6 +14,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 
 #include "telecosim/controller/axes.hpp"
 #include "telecosim/controller/controller_config.hpp"
@@ -31,8 +32,8 @@ using ctl::kAxisCount;
 constexpr fmi2ValueReference kRef = 0, kQ = 10, kCmd = 20, kError = 30, kP = 40, kI = 50, kD = 60,
                              kPred = 70, kPidKp = 100, kPidKi = 110, kPidKd = 120, kFopidKp = 130,
                              kFopidKi = 140, kFopidKd = 150, kFopidLambda = 160, kFopidMu = 170,
-                             kFopidKpred = 180, kOutputMin = 200, kOutputMax = 210, kSlewRate = 220,
-                             kTolerance = 230;
+                             kFopidKpred = 180, kPidUmax = 190, kOutputMin = 200, kOutputMax = 210,
+                             kSlewRate = 220, kTolerance = 230, kFopidUmax = 240;
 // Real scalars.
 enum : fmi2ValueReference {
   kSamplePeriod = 300,
@@ -162,6 +163,8 @@ class JointController final : public Slave {
       c.pid[a] = {real(at(kPidKp, a)), real(at(kPidKi, a)), real(at(kPidKd, a))};
       c.fopid[a] = {real(at(kFopidKp, a)),     real(at(kFopidKi, a)), real(at(kFopidKd, a)),
                     real(at(kFopidLambda, a)), real(at(kFopidMu, a)), real(at(kFopidKpred, a))};
+      c.pid_u_max[a] = real(at(kPidUmax, a));
+      c.fopid_u_max[a] = real(at(kFopidUmax, a));
     }
     if (!string(kGainsFile).empty()) {
       ctl::apply_gains_file(string(kGainsFile), c);
@@ -190,6 +193,8 @@ class JointController final : public Slave {
       real(at(kFopidLambda, a)) = c.fopid[a].lambda;
       real(at(kFopidMu, a)) = c.fopid[a].mu;
       real(at(kFopidKpred, a)) = c.fopid[a].kpred;
+      real(at(kPidUmax, a)) = c.pid_u_max[a];
+      real(at(kFopidUmax, a)) = c.fopid_u_max[a];
     }
   }
 
@@ -206,6 +211,13 @@ class JointController final : public Slave {
       s.output_max = real(at(kOutputMax, a));
       const std::string name(kAxes[a].name);
       try {
+        // The full-command follower is the bound: the valve's whole range.
+        if (c.algorithm != ctl::Algorithm::kFullCommand) {
+          const double u_max =
+              c.algorithm == ctl::Algorithm::kPid ? c.pid_u_max[a] : c.fopid_u_max[a];
+          std::tie(s.output_min, s.output_max) =
+              ctl::clamp_output_range(s.output_min, s.output_max, u_max);
+        }
         if (c.algorithm == ctl::Algorithm::kPid) {
           laws.emplace_back(ctl::Pid(c.pid[a], s));
         } else if (c.algorithm == ctl::Algorithm::kFullCommand) {
@@ -332,6 +344,10 @@ std::vector<Variable> variables() {
                                "FOPID-P integral order (any > 0)"));
     v.push_back(real_parameter("fopid.mu." + n, at(kFopidMu, a), fopid.mu, "1",
                                "FOPID-P derivative order (any > 0)"));
+    v.push_back(real_parameter("pid.u_max." + n, at(kPidUmax, a), 1.0, "1",
+                               "PID command clamp u_max (narrows output_min/max), eq. 9"));
+    v.push_back(real_parameter("fopid.u_max." + n, at(kFopidUmax, a), 1.0, "1",
+                               "FOPID-P command clamp u_max (narrows output_min/max), eq. 9"));
     v.push_back(real_parameter("output_min." + n, at(kOutputMin, a), -1.0, "1", "lowest command"));
     v.push_back(real_parameter("output_max." + n, at(kOutputMax, a), 1.0, "1", "highest command"));
     v.push_back(real_parameter("slew_rate_per_s." + n, at(kSlewRate, a), 0.0, "1/s",

@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <cmath>
 #include <functional>
 #include <map>
 #include <stdexcept>
@@ -44,13 +46,13 @@ class GainsFile {
     }
   }
 
-  template <typename Gains, typename Setters>
-  void per_axis(const YAML::Node& section, const std::string& name,
-                std::array<Gains, kAxisCount>& gains, Setters make_setters) const {
+  /// `make_setters(axis)`: the setters of one axis's keys.
+  template <typename Setters>
+  void per_axis(const YAML::Node& section, const std::string& name, Setters make_setters) const {
     if (!section.IsMap()) fail(section, "'" + name + "' must be a mapping");
     // `default` first, then the axes, whatever the order in the file.
     if (const YAML::Node d = section["default"]) {
-      for (Gains& g : gains) apply(d, name + ".default", make_setters(g));
+      for (std::size_t a = 0; a < kAxisCount; ++a) apply(d, name + ".default", make_setters(a));
     }
     for (const auto& entry : section) {
       const std::string key = entry.first.as<std::string>();
@@ -61,7 +63,7 @@ class GainsFile {
              "unknown axis '" + key + "' in " + name +
                  " (valid: default, slew, luff, extension, fork, basket, crane, winch)");
       }
-      apply(entry.second, name + "." + key, make_setters(gains[*index]));
+      apply(entry.second, name + "." + key, make_setters(*index));
     }
   }
 
@@ -91,6 +93,13 @@ Algorithm parse_algorithm(std::string_view name) {
                               "' (valid: pid, fopid_p, full_command)");
 }
 
+std::pair<double, double> clamp_output_range(double output_min, double output_max, double u_max) {
+  if (!(u_max > 0) || !std::isfinite(u_max)) {
+    throw std::invalid_argument("u_max must be > 0 and finite (got " + std::to_string(u_max) + ")");
+  }
+  return {std::max(output_min, -u_max), std::min(output_max, u_max)};
+}
+
 void apply_gains_file(const std::filesystem::path& file, ControllerConfig& config) {
   if (!std::filesystem::exists(file))
     throw std::runtime_error(file.string() + ": no such gains file");
@@ -112,6 +121,13 @@ void apply_gains_file(const std::filesystem::path& file, ControllerConfig& confi
       } catch (const std::invalid_argument& e) {
         g.fail(n, e.what());
       }
+    };
+  };
+  auto clamp = [&](double& target) -> Setter {
+    return [&g, &target](const YAML::Node& n) {
+      const double u = g.as<double>(n, "u_max");
+      if (!(u > 0) || !std::isfinite(u)) g.fail(n, "'u_max' must be > 0 and finite");
+      target = u;
     };
   };
   LoopSettings& s = config.settings;
@@ -161,18 +177,25 @@ void apply_gains_file(const std::filesystem::path& file, ControllerConfig& confi
            }},
           {"pid",
            [&](const YAML::Node& n) {
-             g.per_axis(n, "pid", config.pid, [&](PidGains& p) {
-               return std::map<std::string, Setter>{
-                   {"kp", real(p.kp, "kp")}, {"ki", real(p.ki, "ki")}, {"kd", real(p.kd, "kd")}};
+             g.per_axis(n, "pid", [&](std::size_t a) {
+               PidGains& p = config.pid[a];
+               return std::map<std::string, Setter>{{"kp", real(p.kp, "kp")},
+                                                    {"ki", real(p.ki, "ki")},
+                                                    {"kd", real(p.kd, "kd")},
+                                                    {"u_max", clamp(config.pid_u_max[a])}};
              });
            }},
           {"fopid_p",
            [&](const YAML::Node& n) {
-             g.per_axis(n, "fopid_p", config.fopid, [&](FopidGains& f) {
-               return std::map<std::string, Setter>{
-                   {"kp", real(f.kp, "kp")}, {"ki", real(f.ki, "ki")},
-                   {"kd", real(f.kd, "kd")}, {"lambda", real(f.lambda, "lambda")},
-                   {"mu", real(f.mu, "mu")}, {"kpred", real(f.kpred, "kpred")}};
+             g.per_axis(n, "fopid_p", [&](std::size_t a) {
+               FopidGains& f = config.fopid[a];
+               return std::map<std::string, Setter>{{"kp", real(f.kp, "kp")},
+                                                    {"ki", real(f.ki, "ki")},
+                                                    {"kd", real(f.kd, "kd")},
+                                                    {"lambda", real(f.lambda, "lambda")},
+                                                    {"mu", real(f.mu, "mu")},
+                                                    {"kpred", real(f.kpred, "kpred")},
+                                                    {"u_max", clamp(config.fopid_u_max[a])}};
              });
            }},
       });

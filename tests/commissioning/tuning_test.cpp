@@ -19,13 +19,16 @@ using namespace telecosim::test;
 /// controller's command from the inputs of the step it takes (Gauss-Seidel
 /// ref, plant, ctrl); IAE by the trapezoidal rule, TV = sum |du|; both
 /// divided by the normaliser max(bound IAE, error_floor T) = T.
-double objective_by_hand(double kp) {
-  const double a = std::exp(-kH / kTau);
+struct LagRun {
+  double iae = 0, tv = 0;
+};
+LagRun lag_by_hand(double kp, double tau = kTau, double step = kStep) {
+  const double a = std::exp(-kH / tau);
   double y = 0, u = 0, e_previous = 0, iae = 0, tv = 0;
   const int steps = static_cast<int>(std::lround(kStop / kH));
   for (int n = 0; n < steps; ++n) {
     const double t = (n + 1) * kH;
-    const double r = t >= kStepTime ? kStep : 0.0;
+    const double r = t >= kStepTime ? step : 0.0;
     y = u + (y - u) * a;
     const double e = r - y;
     const double u_next = std::clamp(kp * e, -1.0, 1.0);
@@ -34,7 +37,11 @@ double objective_by_hand(double kp) {
     u = u_next;
     e_previous = e;
   }
-  return iae / kStop + kWeight * tv / kStop;
+  return {iae, tv};
+}
+double objective_by_hand(double kp) {
+  const LagRun r = lag_by_hand(kp);
+  return r.iae / kStop + kWeight * r.tv / kStop;
 }
 
 TEST(Tune, FindsTheOptimumOfAKnownLoop) {
@@ -66,6 +73,49 @@ TEST(Tune, FindsTheOptimumOfAKnownLoop) {
   EXPECT_EQ(m2.x, m.x);
   EXPECT_EQ(m2.value, m.value);
   EXPECT_EQ(m2.evaluations, m.evaluations);
+}
+
+/// The scenario term sums IAE over the scored axes before it normalises
+/// (Table 2's sum), where the per-axis term normalises each axis: two lags
+/// of different speed and step, one P gain each.
+TEST(Tune, TheScenarioTermSumsTheScoredAxesBeforeNormalising) {
+  auto replace = [](std::string& text, const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  };
+  std::string two = kTuning;
+  replace(two, "axes: [luff]", "axes: [luff, extension]");
+  replace(two, "weights: {iae: 1,", "weights: {iae: 0.5, scenario_iae: 2,");
+  const fs::path file = lag_scenario("tune_two_lags.yaml", two);
+  {
+    std::ifstream in(file);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    replace(text, "order: [ref, plant, ctrl]", "order: [ref, plant, lag2, ctrl]");
+    replace(text, "connections:",
+            "  lag2:\n    fmu: " TELECOSIM_FIRST_ORDER_LAG_FMU
+            "\n    parameters: {tau_s: 0.8}\nconnections:\n"
+            "  - ref.ref.extension -> ctrl.ref.extension\n"
+            "  - ctrl.cmd.extension -> lag2.u\n  - lag2.y -> ctrl.q.extension");
+    replace(text, "signal.luff.start_time_s: 0.505}",
+            "signal.luff.start_time_s: 0.505, signal.extension.kind: step,\n"
+            "                 signal.extension.amplitude: 0.6, signal.extension.start_time_s: "
+            "0.505}");
+    replace(text, "pid.kd.luff: 0}", "pid.kd.luff: 0, pid.ki.extension: 0, pid.kd.extension: 0}");
+    // Scored axes are named by the measured variable's last part.
+    replace(text, "measured: plant.y}",
+            "measured: ctrl.q.luff}\n"
+            "  - {name: extension, reference: ref.ref.extension, measured: ctrl.q.extension}");
+    std::ofstream(file) << text;
+  }
+  Tuner tuner({file}, load_tuning_config(file), 1);
+  ASSERT_EQ(tuner.variables(), (std::vector<std::string>{"pid.kp.luff", "pid.kp.extension"}));
+  const LagRun luff = lag_by_hand(1.3), extension = lag_by_hand(0.7, 0.8, 0.6);
+  // Normalisers: error_floor 1 x T per axis (the full-command IAE is smaller).
+  const double expected = 0.5 * (luff.iae + extension.iae) / kStop +
+                          2 * (luff.iae + extension.iae) / (2 * kStop) +
+                          kWeight * (luff.tv + extension.tv) / kStop;
+  EXPECT_NEAR(tuner.objective({1.3, 0.7}), expected, 1e-9 * expected);
 }
 
 TEST(Tune, ACandidateWhoseRunFailsIsScoredAsALoss) {

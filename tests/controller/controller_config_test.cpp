@@ -44,6 +44,31 @@ fopid_p:
   std::filesystem::remove(file);
 }
 
+TEST(GainsFile, CommandClampsPerAlgorithmAndAxis) {
+  const auto file = write("clamp.yaml", R"(pid:
+  slew: {kp: 3, u_max: 0.5}
+fopid_p:
+  default: {u_max: 0.8}
+  luff: {u_max: 0.25}
+)");
+  ControllerConfig c;
+  apply_gains_file(file, c);
+  EXPECT_EQ(c.pid_u_max[0], 0.5);
+  EXPECT_EQ(c.pid_u_max[1], 1.0);  // untouched: the valve's whole range
+  EXPECT_EQ(c.fopid_u_max[0], 0.8);
+  EXPECT_EQ(c.fopid_u_max[1], 0.25);
+  EXPECT_EQ(c.fopid_u_max[6], 0.8);
+  std::filesystem::remove(file);
+}
+
+TEST(CommandClamp, NarrowsTheOutputRangeAndNeverWidensIt) {
+  EXPECT_EQ(clamp_output_range(-1, 1, 0.5), std::pair(-0.5, 0.5));
+  EXPECT_EQ(clamp_output_range(-0.2, 1, 0.5), std::pair(-0.2, 0.5));  // asymmetric valve
+  EXPECT_EQ(clamp_output_range(-1, 1, 2.0), std::pair(-1.0, 1.0));
+  EXPECT_THROW((void)clamp_output_range(-1, 1, 0), std::invalid_argument);
+  EXPECT_THROW((void)clamp_output_range(-1, 1, -0.5), std::invalid_argument);
+}
+
 std::string error_of(const std::string& text) {
   const auto file = write("bad.yaml", text);
   ControllerConfig c;
@@ -61,11 +86,15 @@ TEST(GainsFile, ErrorsNameTheLineAndTheValidKeys) {
   EXPECT_THAT(error_of("algorithm: lqr\n"),
               HasSubstr("bad.yaml:1: unknown algorithm 'lqr' (valid: pid, fopid_p, full_command)"));
   EXPECT_THAT(error_of("pid:\n  default: {kp: 1, kq: 2}\n"),
-              HasSubstr(":2: unknown key 'kq' in pid.default (valid: kd, ki, kp)"));
+              HasSubstr(":2: unknown key 'kq' in pid.default (valid: kd, ki, kp, u_max)"));
   EXPECT_THAT(error_of("pid:\n  boom: {kp: 1}\n"), HasSubstr(":2: unknown axis 'boom'"));
   EXPECT_THAT(error_of("settings:\n  memory_length: 0\n"), HasSubstr("memory_length must be >= 1"));
   EXPECT_THAT(error_of("fopid_p:\n  default: {kp: fast}\n"), HasSubstr("'kp' has the wrong type"));
   EXPECT_THAT(error_of("pid: [1, 2\n"), HasSubstr("bad.yaml:"));
+  EXPECT_THAT(error_of("pid:\n  slew: {u_max: 0}\n"),
+              HasSubstr("bad.yaml:2: 'u_max' must be > 0 and finite"));
+  EXPECT_THAT(error_of("fopid_p:\n  default:\n    u_max: .nan\n"),
+              HasSubstr("bad.yaml:3: 'u_max' must be > 0 and finite"));
   ControllerConfig c;
   EXPECT_THROW(apply_gains_file("/nonexistent/gains.yaml", c), std::runtime_error);
 }

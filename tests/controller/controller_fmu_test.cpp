@@ -140,6 +140,40 @@ TEST(JointControllerFmu, AGainsFileOverridesAndIsVisible) {
   std::filesystem::remove(file);
 }
 
+TEST(JointControllerFmu, TheActiveAlgorithmsCommandClampNarrowsTheOutputRange) {
+  const auto file = std::filesystem::temp_directory_path() / "telecosim-gains-clamp.yaml";
+  std::ofstream(file) << "pid:\n  slew: {kp: 10, u_max: 0.4}\n"
+                         "fopid_p:\n  slew: {u_max: 0.1}\n";
+  auto first_command = [&](const std::string& algorithm, double output_max) {
+    Instance c(controller_fmu(), "c");
+    set_string(c, "gains_file", file.string());
+    set_string(c, "algorithm", algorithm);
+    c.set_real("output_max.slew", output_max);
+    initialise(c);
+    c.set_real("ref.slew", 1.0);  // P alone would ask for 10
+    EXPECT_EQ(c.do_step(0.0, 0.01), fmi2OK);
+    return c.get_real("cmd.slew");
+  };
+  EXPECT_EQ(first_command("pid", 1.0), 0.4);
+  EXPECT_EQ(first_command("pid", 0.3), 0.3);      // never wider than output_max
+  EXPECT_EQ(first_command("fopid_p", 1.0), 0.1);  // each algorithm its own clamp
+  // The full-command follower is the bound: the valve's whole range.
+  EXPECT_EQ(first_command("full_command", 1.0), 1.0);
+  std::filesystem::remove(file);
+
+  Instance c(controller_fmu(), "c");
+  c.set_real("pid.u_max.luff", 0.0);
+  set_string(c, "algorithm", "pid");
+  c.setup_experiment(0.0);
+  c.enter_initialization_mode();
+  try {
+    c.exit_initialization_mode();
+    ADD_FAILURE() << "u_max = 0 accepted";
+  } catch (const FmiCallError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("axis luff: u_max must be > 0 and finite (got 0"));
+  }
+}
+
 TEST(JointControllerFmu, EstopLatchesZeroCommand) {
   Instance c(controller_fmu(), "c");
   initialise(c);

@@ -24,7 +24,9 @@ struct GainBounds {
 /// Per-axis terms of the objective, each dimensionless (docs/tuning.md):
 /// IAE / max(IAE of the full-command follower, error_floor x duration),
 /// overshoot / 100 %, settling time / duration, command total variation per
-/// second, saturated fraction, limit-cycle amplitude / its threshold.
+/// second, saturated fraction, limit-cycle amplitude / its threshold; and
+/// per scenario, the IAE summed over its scored axes / the same sum of the
+/// full-command follower (Table 2's IAE: the metre axes weigh as they do there).
 struct ObjectiveWeights {
   double iae = 1;
   double overshoot = 0;
@@ -32,6 +34,7 @@ struct ObjectiveWeights {
   double total_variation = 0.02;  ///< per second: a valve chattering ±1 at 50 Hz costs 4
   double saturated_fraction = 0;
   double limit_cycle = 2;
+  double scenario_iae = 0;
 };
 
 enum class Risk { kMean, kMeanPlusStd, kCvar };

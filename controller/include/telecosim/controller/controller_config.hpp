@@ -6,6 +6,7 @@
 #include <array>
 #include <filesystem>
 #include <string_view>
+#include <utility>
 
 #include "telecosim/controller/axes.hpp"
 #include "telecosim/controller/fopid_p.hpp"
@@ -20,12 +21,29 @@ enum class Algorithm { kPid, kFopidP, kFullCommand };
 /// @throws std::invalid_argument listing the valid names.
 [[nodiscard]] Algorithm parse_algorithm(std::string_view name);
 
+/// Per axis, the largest command magnitude one algorithm may give: the u_max
+/// of eq. 9 as part of its gains (ros2_control's u_clamp). It narrows the
+/// axis's [output_min, output_max] to [-u_max, u_max], never widens it: a
+/// slew motor that accelerates at relief pressure anyway spills whatever
+/// flow is granted above the speed it can reach, starving the functions that
+/// share the pump (docs/controllers.md).
+using CommandClamps = std::array<double, kAxisCount>;
+inline constexpr CommandClamps kNoClamp{1, 1, 1, 1, 1, 1, 1};
+static_assert(kAxisCount == 7, "kNoClamp lists one value per axis");
+
 struct ControllerConfig {
   Algorithm algorithm = Algorithm::kFopidP;
   LoopSettings settings;
   std::array<PidGains, kAxisCount> pid{};
   std::array<FopidGains, kAxisCount> fopid{};
+  CommandClamps pid_u_max = kNoClamp;
+  CommandClamps fopid_u_max = kNoClamp;
 };
+
+/// [output_min, output_max] narrowed to [-u_max, u_max].
+/// @throws std::invalid_argument for u_max <= 0 or not finite.
+[[nodiscard]] std::pair<double, double> clamp_output_range(double output_min, double output_max,
+                                                           double u_max);
 
 /// Override `config` with a gains file:
 ///   algorithm: fopid_p                 # or pid
@@ -37,6 +55,7 @@ struct ControllerConfig {
 ///   pid:
 ///     default: {kp: 1.0, ki: 3.0, kd: 0.0737}   # every axis
 ///     luff: {kp: 1.2}                            # one axis, after default
+///     slew: {kp: 3, u_max: 0.5}                  # u_max: the command clamp
 ///   fopid_p:
 ///     default: {kp: 5.98, ki: 4.38, kd: 0.088, lambda: 1.03, mu: 1.47, kpred: 0.5}
 /// Keys not given keep their value.
