@@ -228,6 +228,10 @@ Tuner::Tuner(const std::vector<std::filesystem::path>& files, TuningConfig confi
   }
   for (const std::string& a : config_.axes) {
     for (const auto& [gain, bounds] : config_.free) {
+      if (!bounds.axes.empty() &&
+          std::find(bounds.axes.begin(), bounds.axes.end(), a) == bounds.axes.end()) {
+        continue;
+      }
       const std::string v = gain_variable(config_.algorithm, gain, a);
       const auto it = controller_settings_.find(v);
       if (it == controller_settings_.end()) {
@@ -235,6 +239,7 @@ Tuner::Tuner(const std::vector<std::filesystem::path>& files, TuningConfig confi
                                  "'");
       }
       variables_.push_back(v);
+      bounds_.push_back(bounds);
       baseline_.push_back(std::stod(it->second));
     }
   }
@@ -293,25 +298,21 @@ Tuner::Tuner(const std::vector<std::filesystem::path>& files, TuningConfig confi
 
 std::vector<double> Tuner::to_unit(const std::vector<double>& gains) const {
   std::vector<double> u;
-  std::size_t i = 0;
-  for (std::size_t a = 0; a < config_.axes.size(); ++a) {
-    for (const auto& [gain, b] : config_.free) {
-      const double g = std::clamp(gains.at(i++), b.low, b.high);
-      u.push_back(b.log ? std::log10(g / b.low) / std::log10(b.high / b.low)
-                        : (g - b.low) / (b.high - b.low));
-    }
+  for (std::size_t i = 0; i < bounds_.size(); ++i) {
+    const GainBounds& b = bounds_[i];
+    const double g = std::clamp(gains.at(i), b.low, b.high);
+    u.push_back(b.log ? std::log10(g / b.low) / std::log10(b.high / b.low)
+                      : (g - b.low) / (b.high - b.low));
   }
   return u;
 }
 
 std::vector<double> Tuner::from_unit(const std::vector<double>& unit) const {
   std::vector<double> g;
-  std::size_t i = 0;
-  for (std::size_t a = 0; a < config_.axes.size(); ++a) {
-    for (const auto& [gain, b] : config_.free) {
-      const double u = std::clamp(unit.at(i++), 0.0, 1.0);
-      g.push_back(b.log ? b.low * std::pow(b.high / b.low, u) : b.low + u * (b.high - b.low));
-    }
+  for (std::size_t i = 0; i < bounds_.size(); ++i) {
+    const GainBounds& b = bounds_[i];
+    const double u = std::clamp(unit.at(i), 0.0, 1.0);
+    g.push_back(b.log ? b.low * std::pow(b.high / b.low, u) : b.low + u * (b.high - b.low));
   }
   return g;
 }

@@ -1,5 +1,6 @@
 #include "telecosim/commissioning/tuning_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -118,7 +119,7 @@ TuningConfig load_tuning_config(const std::filesystem::path& path,
                "unknown " + c.algorithm + " gain '" + gain + "' (valid: " + list(gains) + ")");
       }
       const YAML::Node& b = entry.second;
-      r.keys(b, "free." + gain, {"low", "high", "scale"});
+      r.keys(b, "free." + gain, {"low", "high", "scale", "axes"});
       if (!b["low"] || !b["high"]) r.fail(b, "'free." + gain + "' needs low and high");
       GainBounds g{r.number(b["low"], "low"), r.number(b["high"], "high"), true};
       if (const YAML::Node s = b["scale"]) {
@@ -128,6 +129,14 @@ TuningConfig load_tuning_config(const std::filesystem::path& path,
       }
       if (!(g.low < g.high)) r.fail(b, "'free." + gain + "': low must be < high (empty range)");
       if (g.log && g.low <= 0) r.fail(b, "'free." + gain + "': log scale needs low > 0");
+      if (const YAML::Node a = b["axes"]) {
+        g.axes = names(r, a, "free." + gain + ".axes");
+        for (const std::string& axis : g.axes) {
+          if (std::find(c.axes.begin(), c.axes.end(), axis) == c.axes.end()) {
+            r.fail(a, "'free." + gain + "': axis '" + axis + "' is not tuned (tuning.axes)");
+          }
+        }
+      }
       c.free[gain] = g;
     }
   } else {

@@ -462,6 +462,10 @@ int main(int argc, char** argv) {
   tune_cmd->add_option("configs", tune_args.configs, "scenario configs (with a 'metrics' section)")
       ->required()
       ->check(CLI::ExistingFile);
+  tune_cmd
+      ->add_option("--tuning", tune_args.tuning_file,
+                   "a YAML file with the 'tuning' section (instead of one in a config)")
+      ->check(CLI::ExistingFile);
   tune_cmd->add_option("--algorithm", tune_args.algorithm,
                        "pid | fopid_p (default: tuning.algorithm)");
   tune_cmd->add_option("--jobs", tune_args.jobs, "threads per process (default 0 = every core)");

@@ -67,8 +67,16 @@ std::string merge_gains_sections(const std::string& existing, const std::string&
 
 int tune_command(const TuneArguments& args) {
   const Cluster& cluster = Cluster::get();
-  // The tuning section: from the one config that has it, else defaults.
+  // The tuning section: from --tuning or the one config that has it, else
+  // defaults.
   std::optional<fs::path> with_section;
+  if (!args.tuning_file.empty()) {
+    const YAML::Node root = master::load_yaml(args.tuning_file);
+    if (!root.IsMap() || !root["tuning"]) {
+      throw std::invalid_argument(args.tuning_file + ": no 'tuning' section (--tuning)");
+    }
+    with_section = args.tuning_file;
+  }
   for (const std::string& c : args.configs) {
     const YAML::Node root = master::load_yaml(c);
     if (!root.IsMap() || !root["tuning"]) continue;

@@ -10,6 +10,7 @@ namespace telecosim::cli {
 
 struct TuneArguments {
   std::vector<std::string> configs;
+  std::string tuning_file;  ///< a YAML whose `tuning:` section is used instead of a config's
   std::optional<std::string> algorithm;
   int jobs = 0;
   std::optional<unsigned> seed;

@@ -75,39 +75,46 @@ TEST(Tune, FindsTheOptimumOfAKnownLoop) {
   EXPECT_EQ(m2.evaluations, m.evaluations);
 }
 
+void replace(std::string& text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  ASSERT_NE(at, std::string::npos) << from;
+  text.replace(at, from.size(), to);
+}
+
+/// Two lags of different speed and step, one P gain each: luff (tau 0.4 s,
+/// step 0.3) and extension (tau 0.8 s, step 0.6), both scored; `tuning` is
+/// kTuning edited, on the axes [luff, extension].
+fs::path two_lags(const std::string& name, std::string tuning) {
+  replace(tuning, "axes: [luff]", "axes: [luff, extension]");
+  const fs::path file = lag_scenario(name, tuning);
+  std::ifstream in(file);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  replace(text, "order: [ref, plant, ctrl]", "order: [ref, plant, lag2, ctrl]");
+  replace(text, "connections:",
+          "  lag2:\n    fmu: " TELECOSIM_FIRST_ORDER_LAG_FMU
+          "\n    parameters: {tau_s: 0.8}\nconnections:\n"
+          "  - ref.ref.extension -> ctrl.ref.extension\n"
+          "  - ctrl.cmd.extension -> lag2.u\n  - lag2.y -> ctrl.q.extension");
+  replace(text, "signal.luff.start_time_s: 0.505}",
+          "signal.luff.start_time_s: 0.505, signal.extension.kind: step,\n"
+          "                 signal.extension.amplitude: 0.6, signal.extension.start_time_s: "
+          "0.505}");
+  replace(text, "pid.kd.luff: 0}", "pid.kd.luff: 0, pid.ki.extension: 0, pid.kd.extension: 0}");
+  // Scored axes are named by the measured variable's last part.
+  replace(text, "measured: plant.y}",
+          "measured: ctrl.q.luff}\n"
+          "  - {name: extension, reference: ref.ref.extension, measured: ctrl.q.extension}");
+  in.close();
+  std::ofstream(file) << text;
+  return file;
+}
+
 /// The scenario term sums IAE over the scored axes before it normalises
-/// (Table 2's sum), where the per-axis term normalises each axis: two lags
-/// of different speed and step, one P gain each.
+/// (Table 2's sum), where the per-axis term normalises each axis.
 TEST(Tune, TheScenarioTermSumsTheScoredAxesBeforeNormalising) {
-  auto replace = [](std::string& text, const std::string& from, const std::string& to) {
-    const auto at = text.find(from);
-    ASSERT_NE(at, std::string::npos) << from;
-    text.replace(at, from.size(), to);
-  };
-  std::string two = kTuning;
-  replace(two, "axes: [luff]", "axes: [luff, extension]");
-  replace(two, "weights: {iae: 1,", "weights: {iae: 0.5, scenario_iae: 2,");
-  const fs::path file = lag_scenario("tune_two_lags.yaml", two);
-  {
-    std::ifstream in(file);
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    replace(text, "order: [ref, plant, ctrl]", "order: [ref, plant, lag2, ctrl]");
-    replace(text, "connections:",
-            "  lag2:\n    fmu: " TELECOSIM_FIRST_ORDER_LAG_FMU
-            "\n    parameters: {tau_s: 0.8}\nconnections:\n"
-            "  - ref.ref.extension -> ctrl.ref.extension\n"
-            "  - ctrl.cmd.extension -> lag2.u\n  - lag2.y -> ctrl.q.extension");
-    replace(text, "signal.luff.start_time_s: 0.505}",
-            "signal.luff.start_time_s: 0.505, signal.extension.kind: step,\n"
-            "                 signal.extension.amplitude: 0.6, signal.extension.start_time_s: "
-            "0.505}");
-    replace(text, "pid.kd.luff: 0}", "pid.kd.luff: 0, pid.ki.extension: 0, pid.kd.extension: 0}");
-    // Scored axes are named by the measured variable's last part.
-    replace(text, "measured: plant.y}",
-            "measured: ctrl.q.luff}\n"
-            "  - {name: extension, reference: ref.ref.extension, measured: ctrl.q.extension}");
-    std::ofstream(file) << text;
-  }
+  std::string tuning = kTuning;
+  replace(tuning, "weights: {iae: 1,", "weights: {iae: 0.5, scenario_iae: 2,");
+  const fs::path file = two_lags("tune_two_lags.yaml", tuning);
   Tuner tuner({file}, load_tuning_config(file), 1);
   ASSERT_EQ(tuner.variables(), (std::vector<std::string>{"pid.kp.luff", "pid.kp.extension"}));
   const LagRun luff = lag_by_hand(1.3), extension = lag_by_hand(0.7, 0.8, 0.6);
@@ -116,6 +123,22 @@ TEST(Tune, TheScenarioTermSumsTheScoredAxesBeforeNormalising) {
                           2 * (luff.iae + extension.iae) / (2 * kStop) +
                           kWeight * (luff.tv + extension.tv) / kStop;
   EXPECT_NEAR(tuner.objective({1.3, 0.7}), expected, 1e-9 * expected);
+}
+
+/// A gain free on some axes only: the others keep the baseline's value
+/// (Table 1's K_p = 1) and are scored all the same.
+TEST(Tune, AGainFreeOnSomeAxesLeavesTheOthersAtTheBaseline) {
+  std::string tuning = kTuning;
+  replace(tuning, "free: {kp: {low: 0.1, high: 3.0}}",
+          "free: {kp: {low: 0.1, high: 3.0, axes: [extension]}}");
+  const fs::path file = two_lags("tune_two_lags_some.yaml", tuning);
+  Tuner tuner({file}, load_tuning_config(file), 1);
+  ASSERT_EQ(tuner.variables(), std::vector<std::string>{"pid.kp.extension"});
+  const LagRun luff = lag_by_hand(1.0), extension = lag_by_hand(0.7, 0.8, 0.6);
+  const double expected =
+      (luff.iae + extension.iae) / kStop + kWeight * (luff.tv + extension.tv) / kStop;
+  EXPECT_NEAR(tuner.objective({0.7}), expected, 1e-9 * expected);
+  EXPECT_NEAR(tuner.from_unit(tuner.to_unit({0.7})).at(0), 0.7, 1e-12);
 }
 
 TEST(Tune, ACandidateWhoseRunFailsIsScoredAsALoss) {
@@ -191,6 +214,10 @@ TEST(TuningConfig, BadSectionsNameFileAndLine) {
             std::string::npos);
   EXPECT_NE(error_of("tuning:\n  optimiser: {global: simplex}\n").find("unknown global optimiser"),
             std::string::npos);
+  const std::string axis =
+      error_of("tuning:\n  axes: [luff]\n  free:\n    kp: {low: 1, high: 2, axes: [slew]}\n");
+  EXPECT_NE(axis.find(where + "22: 'free.kp': axis 'slew' is not tuned"), std::string::npos)
+      << axis;
 }
 
 }  // namespace

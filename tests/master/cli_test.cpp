@@ -376,5 +376,37 @@ TEST(Cli, TuneGivesTheSameGainsOnOneThreadTwoThreadsAndTwoMpiRanks) {
             one);
 }
 
+/// `--tuning FILE` reads the section from its own file: the same gains as
+/// with the section in the scenario; never both.
+TEST(Cli, TuneTakesTheTuningSectionFromItsOwnFile) {
+  TempDir dir;
+  const auto with_section = test::lag_scenario("cli_tune_with.yaml", test::kTuning);
+  const auto without = test::lag_scenario("cli_tune_without.yaml", "");
+  const auto section = dir.write("tuning.yaml", test::kTuning);
+  auto gains = [&](const std::vector<std::string>& args, const std::string& name) {
+    std::vector<std::string> all{"tune"};
+    all.insert(all.end(), args.begin(), args.end());
+    const auto file = dir.path() / (name + ".yaml");
+    for (const std::string a : {"--jobs", "1", "--output-dir"}) all.push_back(a);
+    all.push_back((dir.path() / name).string());
+    all.push_back("--gains-out");
+    all.push_back(file.string());
+    const Result r = telecosim(all, dir);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return tuned(r, file);
+  };
+  const std::string in_scenario = gains({with_section.string()}, "in_scenario");
+  EXPECT_THAT(in_scenario, HasSubstr("gains: objective"));
+  EXPECT_EQ(gains({"--tuning", section.string(), without.string()}, "own_file"), in_scenario);
+
+  const Result both = telecosim({"tune", "--tuning", section.string(), with_section.string()}, dir);
+  EXPECT_EQ(both.exit_code, 1);
+  EXPECT_THAT(both.output, HasSubstr("have a 'tuning' section; keep one"));
+  const auto empty = dir.write("empty.yaml", "free: {}\n");
+  const Result none = telecosim({"tune", "--tuning", empty.string(), without.string()}, dir);
+  EXPECT_EQ(none.exit_code, 1);
+  EXPECT_THAT(none.output, HasSubstr("empty.yaml: no 'tuning' section (--tuning)"));
+}
+
 }  // namespace
 }  // namespace telecosim::master

@@ -104,6 +104,7 @@ class Tuner {
 
   TuningConfig config_;
   master::TrialEngine engine_;
+  std::vector<GainBounds> bounds_;  ///< of each free variable
   std::vector<std::string> variables_;
   std::vector<double> baseline_;
   std::map<std::string, std::string>

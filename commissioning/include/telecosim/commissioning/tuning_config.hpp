@@ -19,6 +19,9 @@ struct GainBounds {
   double low = 0;
   double high = 0;
   bool log = true;
+  /// The tuned axes on which the gain is free (empty: every one); on the
+  /// others it keeps the baseline's value, and those axes are still scored.
+  std::vector<std::string> axes;
 };
 
 /// Per-axis terms of the objective, each dimensionless (docs/tuning.md):
@@ -87,8 +90,8 @@ struct TuningConfig {
   std::string plant = "plant";
   std::string algorithm = "fopid_p";  ///< pid | fopid_p
   std::vector<std::string> axes;      ///< default: every axis the controller enables
-  /// Free gains (kp, ki, kd; FOPID-P also lambda, mu, kpred) -> bounds,
-  /// per tuned axis. Default per algorithm (docs/tuning.md).
+  /// Free gains (kp, ki, kd, u_max; FOPID-P also lambda, mu, kpred) ->
+  /// bounds, per tuned axis. Default per algorithm (docs/tuning.md).
   std::map<std::string, GainBounds> free;
   ObjectiveWeights weights;
   double hold_window_s = 3;             ///< the final window in which a limit cycle is measured
@@ -118,7 +121,8 @@ struct TuningConfig {
 /// replaces the section's own when given).
 /// @throws master::ConfigError naming file and line: unknown keys (listing
 ///   the valid ones), an unknown gain, algorithm, risk measure, optimiser or
-///   metric weight, empty or reversed bounds, log bounds <= 0, trials < 1.
+///   metric weight, empty or reversed bounds, log bounds <= 0, a free gain's
+///   axis that is not tuned, trials < 1.
 [[nodiscard]] TuningConfig load_tuning_config(const std::filesystem::path& file,
                                               const std::optional<std::string>& algorithm = {});
 
