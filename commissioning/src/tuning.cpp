@@ -448,6 +448,8 @@ std::string Tuner::gains_yaml(const std::vector<double>& gains, const std::strin
       const std::string v = gain_variable(config_.algorithm, names[g], axis);
       const auto t = tuned.find(v);
       const double value = t != tuned.end() ? t->second : std::stod(controller_settings_.at(v));
+      // An unclamped axis (u_max = 1, the valve's range) says nothing.
+      if (names[g] == "u_max" && t == tuned.end() && value == 1) continue;
       out << (g ? ", " : "") << names[g] << ": " << exact_number(value);
     }
     out << "}\n";

@@ -22,7 +22,7 @@ using namespace telecosim::test;
 struct LagRun {
   double iae = 0, tv = 0;
 };
-LagRun lag_by_hand(double kp, double tau = kTau, double step = kStep) {
+LagRun lag_by_hand(double kp, double tau = kTau, double step = kStep, double u_max = 1) {
   const double a = std::exp(-kH / tau);
   double y = 0, u = 0, e_previous = 0, iae = 0, tv = 0;
   const int steps = static_cast<int>(std::lround(kStop / kH));
@@ -31,7 +31,7 @@ LagRun lag_by_hand(double kp, double tau = kTau, double step = kStep) {
     const double r = t >= kStepTime ? step : 0.0;
     y = u + (y - u) * a;
     const double e = r - y;
-    const double u_next = std::clamp(kp * e, -1.0, 1.0);
+    const double u_next = std::clamp(kp * e, -u_max, u_max);
     iae += 0.5 * kH * (std::abs(e) + std::abs(e_previous));
     tv += std::abs(u_next - u);
     u = u_next;
@@ -139,6 +139,32 @@ TEST(Tune, AGainFreeOnSomeAxesLeavesTheOthersAtTheBaseline) {
       (luff.iae + extension.iae) / kStop + kWeight * (luff.tv + extension.tv) / kStop;
   EXPECT_NEAR(tuner.objective({0.7}), expected, 1e-9 * expected);
   EXPECT_NEAR(tuner.from_unit(tuner.to_unit({0.7})).at(0), 0.7, 1e-12);
+}
+
+/// The command clamp as a free gain: the loop by hand with the clamp, and
+/// the gains file carries it.
+TEST(Tune, TheCommandClampIsAFreeGainTheGainsFileCarries) {
+  std::string tuning = kTuning;
+  replace(tuning, "free: {kp: {low: 0.1, high: 3.0}}",
+          "free: {kp: {low: 0.1, high: 3.0}, u_max: {low: 0.2, high: 1, scale: linear}}");
+  const fs::path file = lag_scenario("tune_lag_clamp.yaml", tuning);
+  {
+    // Without integral action nothing is to wind up (back-calculation would
+    // still integrate the clamp's excess, eq. 10).
+    std::ifstream in(file);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    replace(text, "pid.kd.luff: 0}", "pid.kd.luff: 0, anti_windup: none}");
+    in.close();
+    std::ofstream(file) << text;
+  }
+  Tuner tuner({file}, load_tuning_config(file), 1);
+  ASSERT_EQ(tuner.variables(), (std::vector<std::string>{"pid.kp.luff", "pid.u_max.luff"}));
+  const LagRun r = lag_by_hand(2.5, kTau, kStep, 0.4);
+  const double expected = r.iae / kStop + kWeight * r.tv / kStop;
+  EXPECT_NEAR(tuner.objective({2.5, 0.4}), expected, 1e-9 * expected);
+  const std::string yaml = tuner.gains_yaml({2.5, 0.4}, "test");
+  EXPECT_NE(yaml.find("luff: {kp: 2.5, ki: 0, kd: 0, u_max: 0.4}"), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("slew: {kp: 1, ki: 3, kd: 0.0737}"), std::string::npos) << yaml;
 }
 
 TEST(Tune, ACandidateWhoseRunFailsIsScoredAsALoss) {
