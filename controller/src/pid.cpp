@@ -59,7 +59,9 @@ double Pid::update(double error, double measurement) {
   double u_sat = std::clamp(u, settings_.output_min, settings_.output_max);  // (9)
   switch (settings_.anti_windup) {
     case AntiWindup::kBackCalculation:
-      integral_ += settings_.anti_windup_gain_per_s * h * (u_sat - u);  // (10)
+      // Without integral action there is nothing to unwind: eq. 10 alone
+      // would integrate the excess into a bias that K_i e never removes.
+      if (gains_.ki > 0) integral_ += settings_.anti_windup_gain_per_s * h * (u_sat - u);  // (10)
       break;
     case AntiWindup::kConditionalIntegration:
       if (u != u_sat && error * (u - u_sat) > 0) {

@@ -148,15 +148,6 @@ TEST(Tune, TheCommandClampIsAFreeGainTheGainsFileCarries) {
   replace(tuning, "free: {kp: {low: 0.1, high: 3.0}}",
           "free: {kp: {low: 0.1, high: 3.0}, u_max: {low: 0.2, high: 1, scale: linear}}");
   const fs::path file = lag_scenario("tune_lag_clamp.yaml", tuning);
-  {
-    // Without integral action nothing is to wind up (back-calculation would
-    // still integrate the clamp's excess, eq. 10).
-    std::ifstream in(file);
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    replace(text, "pid.kd.luff: 0}", "pid.kd.luff: 0, anti_windup: none}");
-    in.close();
-    std::ofstream(file) << text;
-  }
   Tuner tuner({file}, load_tuning_config(file), 1);
   ASSERT_EQ(tuner.variables(), (std::vector<std::string>{"pid.kp.luff", "pid.u_max.luff"}));
   const LagRun r = lag_by_hand(2.5, kTau, kStep, 0.4);

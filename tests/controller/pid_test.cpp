@@ -74,6 +74,16 @@ TEST(Pid, BackCalculationSettlesWhereEq10Says) {
   EXPECT_NEAR(windup.terms().integral, 3.0 * 50.0, 1e-9);
 }
 
+TEST(Pid, WithoutIntegralActionBackCalculationLeavesNoBias) {
+  // K_i = 0: after a saturated stretch the command is K_p e again, exactly
+  // (eq. 10 alone would have integrated the excess into a lasting bias).
+  LoopSettings s;  // limits +-1, back-calculation
+  Pid pid({.kp = 4, .ki = 0, .kd = 0}, s);
+  for (int n = 0; n < 100; ++n) EXPECT_EQ(pid.update(0.5), 1.0);  // asks for 2
+  EXPECT_EQ(pid.update(0.1), 4 * 0.1);
+  EXPECT_EQ(pid.terms().integral, 0.0);
+}
+
 TEST(Pid, ConditionalIntegrationFreezesWhileSaturated) {
   LoopSettings s;
   s.anti_windup = AntiWindup::kConditionalIntegration;
