@@ -23,10 +23,9 @@ enum class Algorithm { kPid, kFopidP, kFullCommand };
 
 /// Per axis, the largest command magnitude one algorithm may give: the u_max
 /// of eq. 9 as part of its gains (ros2_control's u_clamp). It narrows the
-/// axis's [output_min, output_max] to [-u_max, u_max], never widens it: a
-/// slew motor that accelerates at relief pressure anyway spills whatever
-/// flow is granted above the speed it can reach, starving the functions that
-/// share the pump (docs/controllers.md).
+/// axis's [output_min, output_max] to [-u_max, u_max], never widens it.
+/// Functions that move together share one pump: a clamped axis leaves flow
+/// to the others (docs/controllers.md).
 using CommandClamps = std::array<double, kAxisCount>;
 inline constexpr CommandClamps kNoClamp{1, 1, 1, 1, 1, 1, 1};
 static_assert(kAxisCount == 7, "kNoClamp lists one value per axis");
