@@ -1,17 +1,16 @@
 #!/usr/bin/env bash
 # Re-creates examples/gains/tuned.yaml: tunes the PID and the FOPID-P on the
 # three Table 2 scenarios (randomised payload, configuration and twin
-# parameters; docs/tuning.md), then compares all four controllers on the
-# held-out trials. Run it again whenever the twin changes. Reports, the
+# parameters; docs/tuning.md; the settings in examples/tuning/shipped.yaml),
+# then compares all four controllers on the held-out trials. Run it again whenever the twin changes. Reports, the
 # convergence history and figures go to results/tune/.
 #   scripts/tune-shipped.sh            # this machine's cores
 #   MPIRUN="mpirun -n 2" scripts/tune-shipped.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scenarios=(examples/step_response.yaml examples/disturbance.yaml examples/variable_setpoint.yaml)
-tune=(${MPIRUN:-} build/default/master/telecosim tune "${scenarios[@]}" --output-dir results/tune
-      --gains-out examples/gains/tuned.yaml --trials 6 --population 16 --generations 100
-      --local-evaluations 200)
+tune=(${MPIRUN:-} build/default/master/telecosim tune --tuning examples/tuning/shipped.yaml "${scenarios[@]}"
+      --output-dir results/tune --gains-out examples/gains/tuned.yaml)
 rm -f examples/gains/tuned.yaml
 "${tune[@]}" --algorithm pid
 "${tune[@]}" --algorithm fopid_p

@@ -1,22 +1,22 @@
 # Tuned pid gains (telecosim tune; docs/tuning.md), produced by:
-#   build/default/master/telecosim tune examples/step_response.yaml examples/disturbance.yaml examples/variable_setpoint.yaml --output-dir results/tune --gains-out examples/gains/tuned.yaml --trials 6 --population 16 --generations 100 --local-evaluations 200 --algorithm pid
-# objective (training, 6 trials): 408.258 -> 14.951 in 1770 evaluations
+#   build/default/master/telecosim tune --tuning examples/tuning/shipped.yaml examples/step_response.yaml examples/disturbance.yaml examples/variable_setpoint.yaml --output-dir results/tune --gains-out examples/gains/tuned.yaml --algorithm pid
+# objective (training, 6 trials): 411.773 -> 16.7204 in 1780 evaluations
 pid:
-  slew: {kp: 0.906207, ki: 0.140202, kd: 0.00125846}
-  luff: {kp: 7.33635, ki: 0.147117, kd: 0.00833726}
-  extension: {kp: 11.4314, ki: 7.49422, kd: 0.0382796}
-  fork: {kp: 2.21054, ki: 0.100085, kd: 0.0492528}
-  basket: {kp: 0.652844, ki: 0.375847, kd: 0.0680945}
+  slew: {kp: 1.5368726881890993, ki: 0.10233049562590063, kd: 0.00045754432392443496}
+  luff: {kp: 10.944733238911411, ki: 0.30788072286502444, kd: 0.010347507431634541}
+  extension: {kp: 8.62299805216777, ki: 19.312704505580445, kd: 0.3319446173160145}
+  fork: {kp: 1.2573970093549263, ki: 0.1, kd: 0.33014271336445267}
+  basket: {kp: 0.22801460157957873, ki: 1.0851562377409931, kd: 0.035617531959036934}
   crane: {kp: 1, ki: 3, kd: 0.0737}
-  winch: {kp: 1.61258, ki: 1.41269, kd: 0.0322724}
+  winch: {kp: 1.3650733402219695, ki: 2.2145967636037103, kd: 0.004501232888567124}
 # Tuned fopid_p gains (telecosim tune; docs/tuning.md), produced by:
-#   build/default/master/telecosim tune examples/step_response.yaml examples/disturbance.yaml examples/variable_setpoint.yaml --output-dir results/tune --gains-out examples/gains/tuned.yaml --trials 6 --population 16 --generations 100 --local-evaluations 200 --algorithm fopid_p
-# objective (training, 6 trials): 173.845 -> 12.6476 in 1816 evaluations
+#   build/default/master/telecosim tune --tuning examples/tuning/shipped.yaml examples/step_response.yaml examples/disturbance.yaml examples/variable_setpoint.yaml --output-dir results/tune --gains-out examples/gains/tuned.yaml --algorithm fopid_p
+# objective (training, 6 trials): 176.569 -> 16.1183 in 1816 evaluations
 fopid_p:
-  slew: {kp: 0.933973, ki: 0.186415, kd: 0.00018003, lambda: 0.802134, mu: 1.35246, kpred: 0.510034}
-  luff: {kp: 9.00387, ki: 0.200933, kd: 0.0558511, lambda: 0.698208, mu: 1.18627, kpred: 0.378577}
-  extension: {kp: 7.65331, ki: 43.131, kd: 0.0612113, lambda: 0.97672, mu: 1.34616, kpred: 1.40645}
-  fork: {kp: 1.70934, ki: 3.44532, kd: 0.109484, lambda: 0.547357, mu: 1.42828, kpred: 0.148157}
-  basket: {kp: 0.264413, ki: 0.161458, kd: 0.0077662, lambda: 0.68028, mu: 0.936194, kpred: 0.387495}
+  slew: {kp: 2.6233959269572855, ki: 0.1844609191209524, kd: 0.04315975876993244, lambda: 0.6321387728534991, mu: 1.3291501879768008, kpred: 0.16231344005908735}
+  luff: {kp: 11.32896962899708, ki: 13.744266441316235, kd: 1.3044694016817344, lambda: 0.6248924145864247, mu: 1.299050618437981, kpred: 0.1360485284185045}
+  extension: {kp: 17.790490108617057, ki: 76.73321728340453, kd: 0.08292566009313189, lambda: 0.9667328257973703, mu: 1.1935891901898383, kpred: 0.6877628766258783}
+  fork: {kp: 2.4986057164512694, ki: 0.9021340671130655, kd: 0.20498741766114417, lambda: 0.5045229529632329, mu: 1.2347063618935212, kpred: 1.4264568810502385}
+  basket: {kp: 17.004067695784503, ki: 1.9979351342625773, kd: 0.0005460253380543872, lambda: 0.7955420991673978, mu: 0.6303316334964414, kpred: 0.22489637378010036}
   crane: {kp: 5.98, ki: 4.38, kd: 0.088, lambda: 1.03, mu: 1.47, kpred: 0.5}
-  winch: {kp: 0.929895, ki: 1.09781, kd: 0.0062128, lambda: 0.755234, mu: 1.39268, kpred: 1.35968}
+  winch: {kp: 1.1069817507906847, ki: 2.1295031421116177, kd: 0.11440799854219454, lambda: 0.8408531427007071, mu: 0.6735863845036286, kpred: 1.0352643821182457}

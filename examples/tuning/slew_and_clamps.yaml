@@ -6,8 +6,8 @@
 #   build/default/master/telecosim tune --tuning examples/tuning/slew_and_clamps.yaml \
 #     examples/step_response.yaml examples/disturbance.yaml examples/variable_setpoint.yaml \
 #     --set ctrl.gains_file=examples/gains/tuned.yaml --algorithm pid
-# On the shipped gains this moves little (docs/experiments.md, "What limits
-# the tuned step response").
+# On the gains first shipped, tuned without an overshoot weight, this moved
+# little (docs/experiments.md, "What limits the tuned step response").
 tuning:
   free:
     kp: {low: 0.3, high: 30, axes: [slew]}
