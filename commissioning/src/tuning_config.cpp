@@ -87,8 +87,8 @@ TuningConfig load_tuning_config(const std::filesystem::path& path,
   const YAML::Node t = root.IsMap() ? root["tuning"] : YAML::Node(YAML::NodeType::Undefined);
   if (t) {
     r.keys(t, "tuning",
-           {"controller", "plant", "algorithm", "axes", "free", "objective", "randomisation",
-            "optimiser", "held_out"});
+           {"controller", "plant", "algorithm", "axes", "free", "free_axes", "objective",
+            "randomisation", "optimiser", "held_out"});
   }
   auto get = [&](const char* key) { return t ? t[key] : YAML::Node(YAML::NodeType::Undefined); };
   if (const YAML::Node n = get("controller")) c.controller = r.text(n, "controller");
@@ -141,6 +141,18 @@ TuningConfig load_tuning_config(const std::filesystem::path& path,
     }
   } else {
     c.free = default_free_gains(c.algorithm);
+  }
+  if (const YAML::Node n = get("free_axes")) {
+    if (get("free"))
+      r.fail(n,
+             "'free_axes' is for the default free gains; with 'free', give each gain its 'axes'");
+    const std::vector<std::string> axes = names(r, n, "free_axes");
+    for (const std::string& axis : axes) {
+      if (std::find(c.axes.begin(), c.axes.end(), axis) == c.axes.end()) {
+        r.fail(n, "'free_axes': axis '" + axis + "' is not tuned (tuning.axes)");
+      }
+    }
+    for (auto& [_, g] : c.free) g.axes = axes;
   }
   if (const YAML::Node o = get("objective")) {
     r.keys(o, "objective",

@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
+#include <set>
 #include <sstream>
 
 #include "telecosim/commissioning/tuning.hpp"
@@ -45,9 +47,21 @@ std::string read_text(const fs::path& file) {
   return s.str();
 }
 
+/// The gains file that the scenarios' controller loads, the tune's baseline.
+std::optional<fs::path> baseline_gains_file(const cm::Tuner& tuner) {
+  for (const master::ComponentConfig& c : tuner.scenarios().front().components) {
+    if (c.name != tuner.config().controller) continue;
+    for (const master::ParameterValue& p : c.parameters) {
+      if (p.name == "gains_file" && !p.text.empty()) return fs::path(p.text);
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
-std::string merge_gains_sections(const std::string& existing, const std::string& update) {
+std::string merge_gains_sections(const std::string& existing, const std::string& update,
+                                 bool keep_comments) {
   auto merged = sections(existing);
   for (const auto& [key, text] : sections(update)) {
     auto it =
@@ -57,7 +71,14 @@ std::string merge_gains_sections(const std::string& existing, const std::string&
     } else if (key == "settings" && it->second != text) {
       throw std::runtime_error("the gains file already has different 'settings'");
     } else {
-      it->second = text;
+      std::string comments;
+      if (keep_comments) {
+        std::istringstream old(it->second);
+        for (std::string line; std::getline(old, line) && line.starts_with("#");) {
+          comments += line + "\n";
+        }
+      }
+      it->second = comments + text;
     }
   }
   std::string out;
@@ -122,11 +143,13 @@ int tune_command(const TuneArguments& args) {
   const int per_generation = config.optimiser.population;
   const int budget = config.optimiser.population * (config.optimiser.generations + 1) +
                      (config.optimiser.local != "none" ? config.optimiser.local_evaluations : 0);
+  std::set<std::string> free_axes;  // variables are "<algorithm>.<gain>.<axis>"
+  for (const std::string& v : tuner.variables()) free_axes.insert(v.substr(v.rfind('.') + 1));
   if (cluster.root()) {
     std::fprintf(stderr,
                  "tune %s: %zu free gains on %zu axes, %zu scenarios x %d trials per candidate, "
                  "%d workers (%d threads x %d ranks); bound computed in %.1f s\n",
-                 config.algorithm.c_str(), dimension, config.axes.size(), files.size(),
+                 config.algorithm.c_str(), dimension, free_axes.size(), files.size(),
                  config.randomisation.trials, tuner.engine().workers(), tuner.engine().jobs(),
                  cluster.size(), elapsed());
   }
@@ -154,15 +177,22 @@ int tune_command(const TuneArguments& args) {
   const fs::path gains_file = args.gains_out.empty()
                                   ? out_dir / ("gains_" + config.algorithm + ".yaml")
                                   : fs::path(args.gains_out);
+  // A tune on top of the file it writes (some axes re-tuned) keeps the
+  // record of how the gains it started from were made.
+  const std::optional<fs::path> baseline = baseline_gains_file(tuner);
+  const bool on_top = baseline && fs::exists(gains_file) && fs::exists(*baseline) &&
+                      fs::equivalent(*baseline, gains_file);
   std::ostringstream header;
-  header << "Tuned " << config.algorithm
-         << " gains (telecosim tune; docs/tuning.md), produced by:\n  " << args.command_line << "\n"
+  header << (on_top ? "then re-tuned on top of them by:\n  "
+                    : "Tuned " + config.algorithm +
+                          " gains (telecosim tune; docs/tuning.md), produced by:\n  ")
+         << args.command_line << "\n"
          << "objective (training, " << config.randomisation.trials
          << " trials): " << baseline_objective << " -> " << best.value << " in " << best.evaluations
          << " evaluations";
   if (cluster.root()) {
     std::string text = tuner.gains_yaml(gains, header.str());
-    if (fs::exists(gains_file)) text = merge_gains_sections(read_text(gains_file), text);
+    if (fs::exists(gains_file)) text = merge_gains_sections(read_text(gains_file), text, on_top);
     if (gains_file.has_parent_path()) fs::create_directories(gains_file.parent_path());
     std::ofstream(gains_file) << text;
     std::ofstream conv(out_dir / ("convergence_" + config.algorithm + ".csv"));

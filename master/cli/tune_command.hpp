@@ -31,8 +31,11 @@ int tune_command(const TuneArguments& args);
 
 /// Replace (or add) the top-level sections of `update` in `existing` (gains
 /// YAML text), keeping every other section with the comment lines above it.
+/// With `keep_comments`, a replaced section keeps its own comment lines too,
+/// and `update`'s follow them.
 /// @throws std::runtime_error if both hold a different `settings` section.
 [[nodiscard]] std::string merge_gains_sections(const std::string& existing,
-                                               const std::string& update);
+                                               const std::string& update,
+                                               bool keep_comments = false);
 
 }  // namespace telecosim::cli

@@ -141,6 +141,23 @@ TEST(Tune, AGainFreeOnSomeAxesLeavesTheOthersAtTheBaseline) {
   EXPECT_NEAR(tuner.from_unit(tuner.to_unit({0.7})).at(0), 0.7, 1e-12);
 }
 
+/// `free_axes`: the algorithm's default free gains (docs/tuning.md), on those
+/// axes only.
+TEST(Tune, FreeAxesKeepTheDefaultGainsFreeOnThoseAxesOnly) {
+  std::string tuning = kTuning;
+  replace(tuning, "free: {kp: {low: 0.1, high: 3.0}}", "free_axes: [extension]");
+  const fs::path file = two_lags("tune_two_lags_free_axes.yaml", tuning);
+  const TuningConfig config = load_tuning_config(file);
+  for (const auto& [gain, bounds] : default_free_gains("pid")) {
+    ASSERT_TRUE(config.free.contains(gain)) << gain;
+    EXPECT_EQ(config.free.at(gain).low, bounds.low) << gain;
+    EXPECT_EQ(config.free.at(gain).high, bounds.high) << gain;
+  }
+  Tuner tuner({file}, config, 1);
+  EXPECT_EQ(tuner.variables(),
+            (std::vector<std::string>{"pid.kd.extension", "pid.ki.extension", "pid.kp.extension"}));
+}
+
 /// The command clamp as a free gain: the loop by hand with the clamp, and
 /// the gains file carries it.
 TEST(Tune, TheCommandClampIsAFreeGainTheGainsFileCarries) {
@@ -235,6 +252,13 @@ TEST(TuningConfig, BadSectionsNameFileAndLine) {
       error_of("tuning:\n  axes: [luff]\n  free:\n    kp: {low: 1, high: 2, axes: [slew]}\n");
   EXPECT_NE(axis.find(where + "22: 'free.kp': axis 'slew' is not tuned"), std::string::npos)
       << axis;
+  const std::string free_axis = error_of("tuning:\n  axes: [luff]\n  free_axes: [slew]\n");
+  EXPECT_NE(free_axis.find(where + "21: 'free_axes': axis 'slew' is not tuned"), std::string::npos)
+      << free_axis;
+  const std::string both =
+      error_of("tuning:\n  free: {kp: {low: 1, high: 2}}\n  free_axes: [slew]\n");
+  EXPECT_NE(both.find(where + "21: 'free_axes' is for the default free gains"), std::string::npos)
+      << both;
 }
 
 }  // namespace

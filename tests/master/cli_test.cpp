@@ -408,5 +408,35 @@ TEST(Cli, TuneTakesTheTuningSectionFromItsOwnFile) {
   EXPECT_THAT(none.output, HasSubstr("empty.yaml: no 'tuning' section (--tuning)"));
 }
 
+/// A re-tune on top of the gains file it writes (some axes again) keeps the
+/// record of how the gains it started from were made and adds its own; a
+/// tune from the scenario's own gains into that file starts the record anew.
+TEST(Cli, ARetuneOnTopOfItsGainsFileKeepsTheFirstTunesRecord) {
+  TempDir dir;
+  const auto config = test::lag_scenario("cli_tune_on_top.yaml", test::kTuning);
+  const auto gains = dir.path() / "gains.yaml";
+  auto tune = [&](const std::vector<std::string>& extra) {
+    std::vector<std::string> args{"tune",        config.string(), "--jobs",
+                                  "1",           "--output-dir",  (dir.path() / "out").string(),
+                                  "--gains-out", gains.string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const Result r = telecosim(args, dir);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    std::ifstream in(gains);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+  };
+  const std::string first = tune({});
+  const std::string record = first.substr(0, first.find("pid:"));
+  ASSERT_THAT(record, HasSubstr("# Tuned pid gains"));
+  const std::string on_top =
+      tune({"--set", "ctrl.gains_file=" + gains.string(), "--generations", "2"});
+  ASSERT_TRUE(on_top.starts_with(record)) << on_top;
+  const std::string added = on_top.substr(record.size());
+  EXPECT_TRUE(added.starts_with("# then re-tuned on top of them by:\n#   ")) << on_top;
+  EXPECT_THAT(added.substr(0, added.find("pid:")), HasSubstr("--generations 2"));
+  EXPECT_EQ(added.find("pid:"), added.rfind("pid:"));  // one section
+  EXPECT_EQ(tune({}), first);
+}
+
 }  // namespace
 }  // namespace telecosim::master

@@ -91,7 +91,8 @@ struct TuningConfig {
   std::string algorithm = "fopid_p";  ///< pid | fopid_p
   std::vector<std::string> axes;      ///< default: every axis the controller enables
   /// Free gains (kp, ki, kd, u_max; FOPID-P also lambda, mu, kpred) ->
-  /// bounds, per tuned axis. Default per algorithm (docs/tuning.md).
+  /// bounds, per tuned axis. Default per algorithm (docs/tuning.md);
+  /// `free_axes` keeps the default gains free on those axes only.
   std::map<std::string, GainBounds> free;
   ObjectiveWeights weights;
   double hold_window_s = 3;             ///< the final window in which a limit cycle is measured
@@ -99,8 +100,9 @@ struct TuningConfig {
   double error_floor = 1e-3;            ///< rad or m, normalises an axis that holds still
   double bound_band = 5e-3;  ///< rad or m: the full-command follower drives again beyond it
   /// Held-out runs hold on this long past their stop time before the
-  /// limit-cycle window (a slow settling is not a sustained cycle).
-  double sustain_s = 10;
+  /// limit-cycle window: a slow settling, or a swinging load's sway that
+  /// dies out, is not a sustained cycle; a cycle that builds up slowly is.
+  double sustain_s = 30;
   /// Training runs hold on this long past their stop time, the hold window
   /// at the end: an axis that starts to oscillate after the scenario loses.
   double hold_on_s = 5;
