@@ -72,6 +72,8 @@ std::map<std::string, GainBounds> default_free_gains(const std::string& algorith
   return f;
 }
 
+int minimum_population(const std::string& global) { return global == "sade" ? 7 : 5; }
+
 std::string gain_variable(const std::string& algorithm, const std::string& gain,
                           const std::string& axis) {
   return (algorithm == "pid" ? "pid." : "fopid.") + gain + "." + axis;
@@ -254,7 +256,10 @@ TuningConfig load_tuning_config(const std::filesystem::path& path,
     if (const YAML::Node v = n["generations"]) op.generations = positive_int(r, v, "generations");
     if (const YAML::Node v = n["population"]) {
       op.population = positive_int(r, v, "population");
-      if (op.population < 5) r.fail(v, "population must be >= 5");
+      if (op.population < minimum_population(op.global)) {
+        r.fail(v, op.global +
+                      " needs a population >= " + std::to_string(minimum_population(op.global)));
+      }
     }
     if (const YAML::Node v = n["sigma"]) {
       op.sigma = r.number(v, "sigma");

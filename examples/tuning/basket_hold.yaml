@@ -20,4 +20,4 @@ tuning:
   randomisation: {trials: 6}
   # A wide first step: the first stage's basket gains are far from the
   # settling ones (FOPID-P K_p 17 against 0.1).
-  optimiser: {sigma: 0.4, generations: 12, population: 8, local_evaluations: 0}
+  optimiser: {sigma: 0.4, generations: 12, population: 8, local: none}

@@ -113,7 +113,15 @@ int tune_command(const TuneArguments& args) {
   if (args.trials) config.randomisation.trials = *args.trials;
   if (args.held_out) config.held_out_trials = *args.held_out;
   if (args.generations) config.optimiser.generations = *args.generations;
-  if (args.population) config.optimiser.population = *args.population;
+  if (args.population) {
+    config.optimiser.population = *args.population;
+    const int minimum = cm::minimum_population(config.optimiser.global);
+    if (*args.population < minimum) {
+      throw std::invalid_argument("--population " + std::to_string(*args.population) + ": " +
+                                  config.optimiser.global + " needs at least " +
+                                  std::to_string(minimum));
+    }
+  }
   if (args.local_evaluations) config.optimiser.local_evaluations = *args.local_evaluations;
   config.overrides = args.assignments;
   const std::vector<fs::path> files(args.configs.begin(), args.configs.end());

@@ -252,6 +252,9 @@ TEST(TuningConfig, BadSectionsNameFileAndLine) {
       error_of("tuning:\n  axes: [luff]\n  free:\n    kp: {low: 1, high: 2, axes: [slew]}\n");
   EXPECT_NE(axis.find(where + "22: 'free.kp': axis 'slew' is not tuned"), std::string::npos)
       << axis;
+  EXPECT_NE(error_of("tuning:\n  optimiser: {global: sade, population: 6}\n")
+                .find(where + "20: sade needs a population >= 7"),
+            std::string::npos);
   const std::string free_axis = error_of("tuning:\n  axes: [luff]\n  free_axes: [slew]\n");
   EXPECT_NE(free_axis.find(where + "21: 'free_axes': axis 'slew' is not tuned"), std::string::npos)
       << free_axis;

@@ -406,6 +406,10 @@ TEST(Cli, TuneTakesTheTuningSectionFromItsOwnFile) {
   const Result none = telecosim({"tune", "--tuning", empty.string(), without.string()}, dir);
   EXPECT_EQ(none.exit_code, 1);
   EXPECT_THAT(none.output, HasSubstr("empty.yaml: no 'tuning' section (--tuning)"));
+  // pagmo2's CMA-ES needs 5 individuals: refused before any run, naming the option.
+  const Result small = telecosim({"tune", with_section.string(), "--population", "2"}, dir);
+  EXPECT_EQ(small.exit_code, 1);
+  EXPECT_THAT(small.output, HasSubstr("--population 2: cmaes needs at least 5"));
 }
 
 /// A re-tune on top of the gains file it writes (some axes again) keeps the

@@ -119,6 +119,10 @@ struct TuningConfig {
 /// Defaults for `algorithm`: the free gains and their bounds.
 [[nodiscard]] std::map<std::string, GainBounds> default_free_gains(const std::string& algorithm);
 
+/// The smallest population the global optimiser accepts (pagmo2's own
+/// limits: 7 for SADE, 5 for the others).
+[[nodiscard]] int minimum_population(const std::string& global);
+
 /// The `tuning:` section of `file` (defaults where absent; `algorithm`
 /// replaces the section's own when given).
 /// @throws master::ConfigError naming file and line: unknown keys (listing
