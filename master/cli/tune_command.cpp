@@ -190,6 +190,7 @@ int tune_command(const TuneArguments& args) {
   const std::optional<fs::path> baseline = baseline_gains_file(tuner);
   const bool on_top = baseline && fs::exists(gains_file) && fs::exists(*baseline) &&
                       fs::equivalent(*baseline, gains_file);
+  const fs::path baseline_copy = out_dir / ("baseline_" + config.algorithm + ".yaml");
   std::ostringstream header;
   header << (on_top ? "then re-tuned on top of them by:\n  "
                     : "Tuned " + config.algorithm +
@@ -200,6 +201,11 @@ int tune_command(const TuneArguments& args) {
          << " evaluations";
   if (cluster.root()) {
     std::string text = tuner.gains_yaml(gains, header.str());
+    // The held-out check compares against the gains the tune started from:
+    // when those are in the file about to be rewritten, keep a copy.
+    if (on_top) {
+      fs::copy_file(gains_file, baseline_copy, fs::copy_options::overwrite_existing);
+    }
     if (fs::exists(gains_file)) text = merge_gains_sections(read_text(gains_file), text, on_top);
     if (gains_file.has_parent_path()) fs::create_directories(gains_file.parent_path());
     std::ofstream(gains_file) << text;
@@ -214,7 +220,8 @@ int tune_command(const TuneArguments& args) {
   (void)cluster.all_gather("");
   const auto results = cm::evaluate_variants(
       tuner,
-      {master::Variant{config.algorithm + "@baseline", config.algorithm, {}},
+      {master::Variant{config.algorithm + "@baseline", config.algorithm,
+                       on_top ? fs::absolute(baseline_copy) : fs::path()},
        master::Variant{config.algorithm + "@tuned", config.algorithm, fs::absolute(gains_file)}});
   if (cluster.root()) {
     std::printf("%s gains: objective %.5g -> %.5g (%d evaluations, %.1f s, %.2f evaluations/s)\n",

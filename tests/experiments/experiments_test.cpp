@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <ranges>
 
 #include <yaml-cpp/yaml.h>
 
@@ -276,6 +277,57 @@ TEST_P(Experiments, TheFastTwinAgreesWithTheReferenceIntegration) {
     EXPECT_NEAR(iae(fast), iae(ref), 0.1 * law_difference("pick_and_place.yaml", 600.0));
   }
   fs::remove(reference);
+}
+
+/// Per joint-space axis, the RMS of q about its mean over the last `window_s`.
+std::map<std::string, double> final_rms(const CsvTable& t, double window_s) {
+  const auto& time = t.column("time");
+  std::map<std::string, double> out;
+  for (const std::string& name : t.names) {
+    if (!name.starts_with("plant.q.")) continue;
+    const auto& q = t.column(name);
+    double sum = 0, squares = 0;
+    int n = 0;
+    for (std::size_t k = 0; k < time.size(); ++k) {
+      if (time[k] < time.back() - window_s) continue;
+      sum += q[k];
+      ++n;
+    }
+    const double mean = sum / n;
+    for (std::size_t k = 0; k < time.size(); ++k) {
+      if (time[k] >= time.back() - window_s) squares += (q[k] - mean) * (q[k] - mean);
+    }
+    out[name.substr(8)] = std::sqrt(squares / n);
+  }
+  return out;
+}
+
+// The shipped tuned gains (examples/gains/tuned.yaml) sustain no limit cycle
+// (docs/tuning.md): 30 s after the step response, with no panel and with
+// 1000 kg on the hook, every axis moves by less than 1 mrad / 1 mm RMS over
+// the last 3 s, with no discount for what the machine does alone. The gains
+// of a one-stage tune failed it on the basket (PID: stiction hunting, 2.5
+// mrad with no panel and 7.9 mrad with 1000 kg; FOPID-P: 2.0 mrad with
+// 1000 kg).
+TEST_P(Experiments, TheShippedTunedGainsSustainNoLimitCycle) {
+  const double stop = 42;  // the scenario's 12 s and 30 s of hold
+  const std::string tuned =
+      "ctrl.gains_file=" + (fs::path(TELECOSIM_EXAMPLES_DIR) / "gains/tuned.yaml").string();
+  for (const std::string payload : {"0", "1000"}) {
+    const auto rms = final_rms(run_example("step_response.yaml", GetParam(), stop,
+                                           {tuned, "plant.payload_mass_kg=" + payload}),
+                               3.0);
+    ASSERT_EQ(rms.size(), 7u);
+    for (const auto& [axis, value] : rms)
+      EXPECT_LT(value, 1e-3) << axis << ", " << payload << " kg";
+  }
+  // The mutant gains cycle.
+  const fs::path mutant = mutant_gains();
+  const auto cycling = final_rms(
+      run_example("step_response.yaml", GetParam(), stop, {"ctrl.gains_file=" + mutant.string()}),
+      3.0);
+  fs::remove(mutant);
+  EXPECT_GT(std::ranges::max(cycling | std::views::values), 1e-3);
 }
 
 // Each component's FMI 3.0 build (same variable table, other C API) gives

@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <thread>
 
 #include "lag_tuning_scenario.hpp"
@@ -412,13 +413,41 @@ TEST(Cli, TuneTakesTheTuningSectionFromItsOwnFile) {
   EXPECT_THAT(small.output, HasSubstr("--population 2: cmaes needs at least 5"));
 }
 
+/// The cells of the held-out report's row of `scenario` (report_pid.md).
+std::vector<std::string> report_row(const std::filesystem::path& report,
+                                    const std::string& scenario) {
+  std::ifstream in(report);
+  for (std::string line; std::getline(in, line);) {
+    if (!line.starts_with("| " + scenario + " |")) continue;
+    std::vector<std::string> cells;
+    std::stringstream s(line.substr(2));
+    for (std::string cell; std::getline(s, cell, '|');) cells.push_back(cell);
+    return cells;
+  }
+  return {};
+}
+
 /// A re-tune on top of the gains file it writes (some axes again) keeps the
-/// record of how the gains it started from were made and adds its own; a
-/// tune from the scenario's own gains into that file starts the record anew.
+/// record of how the gains it started from were made and adds its own, and
+/// its report's baseline is the gains it started from; a tune from the
+/// scenario's own gains into that file starts the record anew.
 TEST(Cli, ARetuneOnTopOfItsGainsFileKeepsTheFirstTunesRecord) {
   TempDir dir;
-  const auto config = test::lag_scenario("cli_tune_on_top.yaml", test::kTuning);
+  // Scored axes are named by the measured variable's last part.
+  const auto config = test::lag_scenario("cli_tune_on_top.yaml", "");
+  {
+    std::ifstream in(config);
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    text.replace(text.find("measured: plant.y}"), 18, "measured: ctrl.q.luff}");
+    std::ofstream(config) << text;
+  }
+  // The re-tune weighs the command's total variation less: other gains.
+  const auto tuning = dir.write("tuning.yaml", test::kTuning);
+  std::string lighter = test::kTuning;
+  lighter.replace(lighter.find("total_variation: 0.3"), 20, "total_variation: 0.1");
+  const auto retuning = dir.write("retuning.yaml", lighter);
   const auto gains = dir.path() / "gains.yaml";
+  const auto report = dir.path() / "out" / "report_pid.md";
   auto tune = [&](const std::vector<std::string>& extra) {
     std::vector<std::string> args{"tune",        config.string(), "--jobs",
                                   "1",           "--output-dir",  (dir.path() / "out").string(),
@@ -429,17 +458,25 @@ TEST(Cli, ARetuneOnTopOfItsGainsFileKeepsTheFirstTunesRecord) {
     std::ifstream in(gains);
     return std::string((std::istreambuf_iterator<char>(in)), {});
   };
-  const std::string first = tune({});
+  const std::string first = tune({"--tuning", tuning.string()});
+  const auto first_row = report_row(report, "cli_tune_on_top");
+  ASSERT_EQ(first_row.size(), 5u) << first;  // scenario, bound, baseline, tuned, p
   const std::string record = first.substr(0, first.find("pid:"));
   ASSERT_THAT(record, HasSubstr("# Tuned pid gains"));
+
   const std::string on_top =
-      tune({"--set", "ctrl.gains_file=" + gains.string(), "--generations", "2"});
+      tune({"--tuning", retuning.string(), "--set", "ctrl.gains_file=" + gains.string()});
   ASSERT_TRUE(on_top.starts_with(record)) << on_top;
   const std::string added = on_top.substr(record.size());
   EXPECT_TRUE(added.starts_with("# then re-tuned on top of them by:\n#   ")) << on_top;
-  EXPECT_THAT(added.substr(0, added.find("pid:")), HasSubstr("--generations 2"));
+  EXPECT_THAT(added.substr(0, added.find("pid:")), HasSubstr("retuning.yaml"));
   EXPECT_EQ(added.find("pid:"), added.rfind("pid:"));  // one section
-  EXPECT_EQ(tune({}), first);
+  const auto on_top_row = report_row(report, "cli_tune_on_top");
+  ASSERT_EQ(on_top_row.size(), 5u);
+  EXPECT_EQ(on_top_row[2], first_row[3]);  // the first tune's gains, not the rewritten file's
+  EXPECT_NE(on_top_row[3], on_top_row[2]);
+
+  EXPECT_EQ(tune({"--tuning", tuning.string()}), first);
 }
 
 }  // namespace
