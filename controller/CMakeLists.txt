@@ -13,6 +13,7 @@ add_library(telecosim_controller STATIC
   src/fopid_p.cpp
   src/trajectory.cpp
   src/reference_signal.cpp
+  src/flow_sharing.cpp
   src/joint_follower.cpp
   src/controller_config.cpp)
 add_library(telecosim::controller ALIAS telecosim_controller)

@@ -59,6 +59,7 @@ telecosim_add_test(controller_test
     controller/trajectory_test.cpp
     controller/controller_config_test.cpp
     controller/full_command_test.cpp
+    controller/flow_sharing_test.cpp
   LINK_LIBRARIES telecosim::controller)
 
 telecosim_add_test(controller_fmu_test

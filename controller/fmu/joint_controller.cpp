@@ -9,6 +9,7 @@
 /// step". A communication step H = k h (k integer) runs k updates with the
 /// inputs held; any other H is rejected with fmi2Error and the two values.
 
+#include <array>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -33,7 +34,7 @@ constexpr fmi2ValueReference kRef = 0, kQ = 10, kCmd = 20, kError = 30, kP = 40,
                              kPred = 70, kPidKp = 100, kPidKi = 110, kPidKd = 120, kFopidKp = 130,
                              kFopidKi = 140, kFopidKd = 150, kFopidLambda = 160, kFopidMu = 170,
                              kFopidKpred = 180, kPidUmax = 190, kOutputMin = 200, kOutputMax = 210,
-                             kSlewRate = 220, kTolerance = 230, kFopidUmax = 240;
+                             kSlewRate = 220, kTolerance = 230, kFopidUmax = 240, kRatedFlow = 250;
 // Real scalars.
 enum : fmi2ValueReference {
   kSamplePeriod = 300,
@@ -44,8 +45,16 @@ enum : fmi2ValueReference {
   kOustaloupLow,
   kOustaloupHigh,
   kPointTimeout,
+  kFlowBudget,
 };
 enum IntegerVr : fmi2ValueReference { kMemoryLength, kOustaloupOrder, kWaypointIndex };
+constexpr fmi2ValueReference kFlowPriority = 10;  // integer block, + axis index
+
+// Each valve's flow at full opening, the machine class's (docs/twin.md,
+// "Hydraulic circuit": 80, 180, 120, 96, 24, 12, 40 L/min).
+constexpr std::array<double, kAxisCount> kRatedFlowDefaults{
+    80.0 / 60000, 180.0 / 60000, 120.0 / 60000, 96.0 / 60000,
+    24.0 / 60000, 12.0 / 60000,  40.0 / 60000};
 // Booleans.
 constexpr fmi2ValueReference kEnable = 0, kEstop = 1, kEstopReset = 2, kPause = 3, kCancel = 4,
                              kSaturated = 10, kAxisEnabled = 20, kDerivativeOnMeasurement = 30,
@@ -233,12 +242,40 @@ class JointController final : public Slave {
                       real(at(kSlewRate, a)), real(at(kTolerance, a))});
     }
     follower_ = std::make_unique<ctl::JointFollower>(std::move(axes), std::move(laws), h,
-                                                     real(kPointTimeout));
+                                                     real(kPointTimeout), flow_sharing(c));
     if (!string(kTrajectoryFile).empty()) {
       follower_->start_trajectory(ctl::load_trajectory(string(kTrajectoryFile)));
     }
     sample_period_s_ = h;
     applied_gains_ = tunable_gains();
+  }
+
+  /// The share-out of the pump among the commands; none for the
+  /// full-command follower (the bound is every valve fully open).
+  ctl::FlowSharing flow_sharing(const ctl::ControllerConfig& c) {
+    const double budget = real(kFlowBudget);
+    if (!(budget >= 0) || !std::isfinite(budget)) {
+      throw std::invalid_argument("flow_budget_m3_s must be >= 0 (0 = no sharing), got " +
+                                  std::to_string(budget));
+    }
+    if (budget == 0 || c.algorithm == ctl::Algorithm::kFullCommand) return {};
+    ctl::FlowSharing f{budget, {}, {}};
+    for (std::size_t a = 0; a < kAxisCount; ++a) {
+      const std::string n(kAxes[a].name);
+      const double q = real(at(kRatedFlow, a));
+      if (!(q >= 0) || !std::isfinite(q)) {
+        throw std::invalid_argument("rated_flow_m3_s." + n + " must be >= 0, got " +
+                                    std::to_string(q));
+      }
+      const int p = integer(at(kFlowPriority, a));
+      if (p < 1) {
+        throw std::invalid_argument("flow_priority." + n +
+                                    " must be >= 1 (1 = served first), got " + std::to_string(p));
+      }
+      f.rated_flow_m3_s.push_back(q);
+      f.priority.push_back(p);
+    }
+    return f;
   }
 
   [[nodiscard]] std::vector<double> tunable_gains() {
@@ -354,6 +391,10 @@ std::vector<Variable> variables() {
                                "largest command rate, 0 = unlimited"));
     v.push_back(real_parameter("tolerance." + n, at(kTolerance, a), 0.01, u,
                                "waypoint acceptance tolerance"));
+    v.push_back(real_parameter("rated_flow_m3_s." + n, at(kRatedFlow, a), kRatedFlowDefaults[a],
+                               "m3/s", "the valve's flow at full opening, for flow sharing"));
+    v.push_back(integer_parameter("flow_priority." + n, at(kFlowPriority, a), 1,
+                                  "flow sharing rank: 1 = served first; equal ranks share"));
     v.push_back(Variable{.name = "enabled." + n,
                          .value_reference = at(kAxisEnabled, a),
                          .type = VariableType::kBoolean,
@@ -380,6 +421,8 @@ std::vector<Variable> variables() {
                              "Oustaloup upper corner; 0 = 30/h"));
   v.push_back(real_parameter("point_timeout_s", kPointTimeout, 60.0, "s",
                              "time allowed to reach each waypoint"));
+  v.push_back(real_parameter("flow_budget_m3_s", kFlowBudget, 0.0, "m3/s",
+                             "pump flow shared out among the commands by priority; 0 = off"));
   v.push_back(integer_parameter("memory_length", kMemoryLength,
                                 static_cast<int>(settings.fractional.memory_length),
                                 "GL/Lubich memory N (samples)"));

@@ -19,11 +19,12 @@ const ControllerTerms& terms_of(const AxisLaw& law) {
 }  // namespace
 
 JointFollower::JointFollower(std::vector<FollowerAxis> axes, std::vector<AxisLaw> laws,
-                             double sample_period_s, double point_timeout_s)
+                             double sample_period_s, double point_timeout_s, FlowSharing flow)
     : axes_(std::move(axes)),
       laws_(std::move(laws)),
       sample_period_s_(sample_period_s),
-      point_timeout_s_(point_timeout_s) {
+      point_timeout_s_(point_timeout_s),
+      flow_(std::move(flow)) {
   if (axes_.size() != laws_.size()) {
     throw std::invalid_argument("follower: " + std::to_string(axes_.size()) + " axes but " +
                                 std::to_string(laws_.size()) + " control laws");
@@ -39,8 +40,18 @@ JointFollower::JointFollower(std::vector<FollowerAxis> axes, std::vector<AxisLaw
     }
   }
   const std::size_t n = axes_.size();
+  if (flow_.budget_m3_s != 0 || !flow_.priority.empty()) {
+    validate_flow_sharing(flow_.rated_flow_m3_s, flow_.priority, flow_.budget_m3_s);
+    if (flow_.priority.size() != n) {
+      throw std::invalid_argument("follower: flow sharing for " +
+                                  std::to_string(flow_.priority.size()) + " axes, but " +
+                                  std::to_string(n) + " axes");
+    }
+  }
   hold_.assign(n, 0.0);
   previous_command_.assign(n, 0.0);
+  law_output_.assign(n, 0.0);
+  command_.assign(n, 0.0);
   unwrapped_.assign(n, 0.0);
   previous_measured_.assign(n, 0.0);
   reference_.assign(n, 0.0);
@@ -144,20 +155,28 @@ void JointFollower::update(const FollowerInput& in, std::span<AxisOutput> out) {
     if (!axis.enabled) {
       std::visit([](auto& l) { l.reset(); }, laws_[i]);
       previous_command_[i] = 0;
+      command_[i] = 0;
       out[i] = {};
       continue;
     }
     const double error = axis_error(axis.kind, reference_[i], in.measured[i]);
-    const double law_output = update_law(laws_[i], error, unwrapped_[i]);
-    double u = std::clamp(law_output, axis.output_min, axis.output_max);
+    law_output_[i] = update_law(laws_[i], error, unwrapped_[i]);
+    command_[i] = std::clamp(law_output_[i], axis.output_min, axis.output_max);
+    out[i].error = error;
+    if (trajectory_column_[i] >= 0 && std::abs(error) > axis.tolerance) all_within = false;
+  }
+  share_flow(command_, flow_.rated_flow_m3_s, flow_.priority, flow_.budget_m3_s);
+  for (std::size_t i = 0; i < n; ++i) {
+    const FollowerAxis& axis = axes_[i];
+    if (!axis.enabled) continue;
+    double u = command_[i];
     if (axis.slew_rate_per_s > 0) {
       const double step = axis.slew_rate_per_s * sample_period_s_;
       u = std::clamp(u, previous_command_[i] - step, previous_command_[i] + step);
     }
     previous_command_[i] = u;
     const ControllerTerms& terms = terms_of(laws_[i]);
-    out[i] = {u, error, terms, terms.saturated || u != law_output};
-    if (trajectory_column_[i] >= 0 && std::abs(error) > axis.tolerance) all_within = false;
+    out[i] = {u, out[i].error, terms, terms.saturated || u != law_output_[i]};
   }
 
   if (mode_ == FollowerMode::kFollowingTrajectory) {

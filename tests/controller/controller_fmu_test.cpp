@@ -174,6 +174,46 @@ TEST(JointControllerFmu, TheActiveAlgorithmsCommandClampNarrowsTheOutputRange) {
   }
 }
 
+TEST(JointControllerFmu, FlowSharingServesTheFirstRankAndLeavesTheBoundAlone) {
+  auto commands = [](const std::string& algorithm, int slew_priority) {
+    Instance c(controller_fmu(), "c");
+    set_string(c, "algorithm", algorithm);
+    c.set_real("pid.kp.slew", 10);
+    c.set_real("pid.kp.luff", 10);
+    c.set_real("flow_budget_m3_s", 0.004);  // 240 L/min
+    c.set_integer(c.value_reference("flow_priority.slew", fmi2::VariableType::kInteger),
+                  slew_priority);
+    initialise(c);
+    c.set_real("ref.slew", 1.0);
+    c.set_real("ref.luff", 1.0);
+    EXPECT_EQ(c.do_step(0.0, 0.01), fmi2OK);
+    return std::pair{c.get_real("cmd.slew"), c.get_real("cmd.luff")};
+  };
+  // Both valves full open ask 80 + 180 L/min. Luff first: it takes its 180,
+  // the slew gets the 60 left, 60/80 of its opening.
+  const auto [slew, luff] = commands("pid", 2);
+  EXPECT_EQ(luff, 1);
+  EXPECT_NEAR(slew, 0.75, 1e-12);
+  // Equal ranks: both scaled by 240/260, as the valves would share.
+  const auto [slew_equal, luff_equal] = commands("pid", 1);
+  EXPECT_NEAR(luff_equal, 240.0 / 260, 1e-12);
+  EXPECT_NEAR(slew_equal, 240.0 / 260, 1e-12);
+  // The full-command follower is the bound: every valve fully open.
+  EXPECT_EQ(commands("full_command", 2), (std::pair{1.0, 1.0}));
+
+  Instance c(controller_fmu(), "c");
+  c.set_real("flow_budget_m3_s", 0.004);
+  c.set_integer(c.value_reference("flow_priority.fork", fmi2::VariableType::kInteger), 0);
+  c.setup_experiment(0.0);
+  c.enter_initialization_mode();
+  try {
+    c.exit_initialization_mode();
+    ADD_FAILURE() << "flow priority 0 accepted";
+  } catch (const FmiCallError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("flow_priority.fork must be >= 1 (1 = served first), got 0"));
+  }
+}
+
 TEST(JointControllerFmu, EstopLatchesZeroCommand) {
   Instance c(controller_fmu(), "c");
   initialise(c);

@@ -109,6 +109,39 @@ TEST(JointFollower, OutputAndSlewLimits) {
   EXPECT_EQ(io.out[0].command, 0.3);
 }
 
+TEST(JointFollower, FlowSharingCutsTheLowerRankAfterTheOutputLimitsAndBeforeTheSlewLimit) {
+  std::vector<AxisLaw> laws;
+  LoopSettings s;
+  s.output_min = -10;
+  s.output_max = 10;
+  for (int i = 0; i < 2; ++i) laws.emplace_back(Pid({.kp = 1, .ki = 0, .kd = 0}, s));
+  // Axis 0 limited to 0.8 (demand 0.8 x 2), axis 1 rated 1, budget 2: axis 1
+  // (rank 2) gets the 0.4 left whatever its error, then at most 5/s x 0.01 s.
+  JointFollower f({{.output_min = -1, .output_max = 0.8}, {.slew_rate_per_s = 5}}, std::move(laws),
+                  0.01, 1.0, {.budget_m3_s = 2, .rated_flow_m3_s = {2, 1}, .priority = {1, 2}});
+  Io io;
+  io.ref = {1, 1};
+  f.update(io.input(), io.out);
+  EXPECT_EQ(io.out[0].command, 0.8);
+  EXPECT_NEAR(io.out[1].command, 0.05, 1e-15);  // the slew limit, below the 0.4 share
+  for (int n = 0; n < 20; ++n) f.update(io.input(), io.out);
+  EXPECT_NEAR(io.out[1].command, 0.4, 1e-15);
+  EXPECT_TRUE(io.out[1].saturated);
+  EXPECT_EQ(io.out[1].error, 1);
+  io.q[0] = 1;  // axis 0 there: axis 1 gets its whole command back
+  for (int n = 0; n < 20; ++n) f.update(io.input(), io.out);
+  EXPECT_EQ(io.out[0].command, 0);
+  EXPECT_EQ(io.out[1].command, 1);
+  EXPECT_FALSE(io.out[1].saturated);
+  std::vector<AxisLaw> two(2, Pid({.kp = 1, .ki = 0, .kd = 0}, s));
+  try {
+    JointFollower({{}, {}}, two, 0.01, 1.0, {.budget_m3_s = 1});  // no flows, no ranks
+    ADD_FAILURE() << "flow sharing without ranks accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "follower: flow sharing for 0 axes, but 2 axes");
+  }
+}
+
 TEST(JointFollower, WaypointsAdvanceOnlyWithinTolerance) {
   auto f = make({{.tolerance = 0.01}, {.kind = AxisKind::kPrismatic, .tolerance = 0.05}});
   f.start_trajectory({{"slew", "luff"}, {{1.0, {0.5, 2.0}}, {2.0, {1.0, 3.0}}}});

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "telecosim/controller/axes.hpp"
+#include "telecosim/controller/flow_sharing.hpp"
 #include "telecosim/controller/fopid_p.hpp"
 #include "telecosim/controller/full_command.hpp"
 #include "telecosim/controller/pid.hpp"
@@ -63,10 +64,13 @@ enum class FollowerMode {
 /// not allocate.
 class JointFollower {
  public:
+  /// `flow`: the pump's share-out among the axes' commands, applied after
+  /// the output limits and before the slew limits (off by default).
   /// @throws std::invalid_argument if the counts differ, h <= 0 or an axis's
-  ///         limits or tolerance are invalid (naming the axis index).
+  ///         limits, tolerance or flow sharing are invalid (naming the axis
+  ///         index).
   JointFollower(std::vector<FollowerAxis> axes, std::vector<AxisLaw> laws, double sample_period_s,
-                double point_timeout_s);
+                double point_timeout_s, FlowSharing flow = {});
 
   /// Follow `trajectory` point by point from the next update: the reference
   /// of each trajectory axis is the current waypoint's position; a waypoint
@@ -102,6 +106,7 @@ class JointFollower {
   std::vector<AxisLaw> laws_;
   double sample_period_s_;
   double point_timeout_s_;
+  FlowSharing flow_;
   // Trajectory following.
   /// Where the reference comes from when neither paused nor cancelled: the
   /// inputs, the trajectory, or (after a trajectory ended, timed out or was
@@ -117,6 +122,8 @@ class JointFollower {
   // Per-axis memory.
   std::vector<double> hold_;
   std::vector<double> previous_command_;
+  std::vector<double> law_output_;  ///< scratch of one update
+  std::vector<double> command_;     ///< scratch: limited, then shared
   std::vector<double> unwrapped_;
   std::vector<double> previous_measured_;
   std::vector<double> reference_;
