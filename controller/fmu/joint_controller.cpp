@@ -174,7 +174,10 @@ class JointController final : public Slave {
                     real(at(kFopidLambda, a)), real(at(kFopidMu, a)), real(at(kFopidKpred, a))};
       c.pid_u_max[a] = real(at(kPidUmax, a));
       c.fopid_u_max[a] = real(at(kFopidUmax, a));
+      c.flow.rated_flow_m3_s[a] = real(at(kRatedFlow, a));
+      c.flow.priority[a] = integer(at(kFlowPriority, a));
     }
+    c.flow.budget_m3_s = real(kFlowBudget);
     if (!string(kGainsFile).empty()) {
       ctl::apply_gains_file(string(kGainsFile), c);
       write_back(c);
@@ -204,7 +207,10 @@ class JointController final : public Slave {
       real(at(kFopidKpred, a)) = c.fopid[a].kpred;
       real(at(kPidUmax, a)) = c.pid_u_max[a];
       real(at(kFopidUmax, a)) = c.fopid_u_max[a];
+      real(at(kRatedFlow, a)) = c.flow.rated_flow_m3_s[a];
+      integer(at(kFlowPriority, a)) = c.flow.priority[a];
     }
+    real(kFlowBudget) = c.flow.budget_m3_s;
   }
 
   /// (Re)build laws and follower for sample period h. Allocates: only called
@@ -252,29 +258,25 @@ class JointController final : public Slave {
 
   /// The share-out of the pump among the commands; none for the
   /// full-command follower (the bound is every valve fully open).
-  ctl::FlowSharing flow_sharing(const ctl::ControllerConfig& c) {
-    const double budget = real(kFlowBudget);
-    if (!(budget >= 0) || !std::isfinite(budget)) {
+  static ctl::FlowSharing flow_sharing(const ctl::ControllerConfig& c) {
+    const ctl::FlowSharing& f = c.flow;
+    if (!(f.budget_m3_s >= 0) || !std::isfinite(f.budget_m3_s)) {
       throw std::invalid_argument("flow_budget_m3_s must be >= 0 (0 = no sharing), got " +
-                                  std::to_string(budget));
+                                  std::to_string(f.budget_m3_s));
     }
-    if (budget == 0 || c.algorithm == ctl::Algorithm::kFullCommand) return {};
-    ctl::FlowSharing f{budget, {}, {}};
     for (std::size_t a = 0; a < kAxisCount; ++a) {
       const std::string n(kAxes[a].name);
-      const double q = real(at(kRatedFlow, a));
-      if (!(q >= 0) || !std::isfinite(q)) {
+      if (!(f.rated_flow_m3_s[a] >= 0) || !std::isfinite(f.rated_flow_m3_s[a])) {
         throw std::invalid_argument("rated_flow_m3_s." + n + " must be >= 0, got " +
-                                    std::to_string(q));
+                                    std::to_string(f.rated_flow_m3_s[a]));
       }
-      const int p = integer(at(kFlowPriority, a));
-      if (p < 1) {
+      if (f.priority[a] < 1) {
         throw std::invalid_argument("flow_priority." + n +
-                                    " must be >= 1 (1 = served first), got " + std::to_string(p));
+                                    " must be >= 1 (1 = served first), got " +
+                                    std::to_string(f.priority[a]));
       }
-      f.rated_flow_m3_s.push_back(q);
-      f.priority.push_back(p);
     }
+    if (f.budget_m3_s == 0 || c.algorithm == ctl::Algorithm::kFullCommand) return {};
     return f;
   }
 

@@ -185,6 +185,41 @@ void apply_gains_file(const std::filesystem::path& file, ControllerConfig& confi
                                                     {"u_max", clamp(config.pid_u_max[a])}};
              });
            }},
+          {"flow_sharing",
+           [&](const YAML::Node& n) {
+             FlowSharing& f = config.flow;
+             g.apply(n, "flow_sharing",
+                     {
+                         {"budget_m3_s",
+                          [&](const YAML::Node& v) {
+                            const double b = g.as<double>(v, "budget_m3_s");
+                            if (!(b >= 0) || !std::isfinite(b)) {
+                              g.fail(v, "'budget_m3_s' must be >= 0 (0 = off)");
+                            }
+                            f.budget_m3_s = b;
+                          }},
+                         {"axes",
+                          [&](const YAML::Node& axes) {
+                            g.per_axis(axes, "flow_sharing.axes", [&](std::size_t a) {
+                              return std::map<std::string, Setter>{
+                                  {"priority",
+                                   [&g, &f, a](const YAML::Node& v) {
+                                     const int p = g.as<int>(v, "priority");
+                                     if (p < 1)
+                                       g.fail(v, "'priority' must be >= 1 (1 = served first)");
+                                     f.priority[a] = p;
+                                   }},
+                                  {"rated_flow_m3_s", [&g, &f, a](const YAML::Node& v) {
+                                     const double q = g.as<double>(v, "rated_flow_m3_s");
+                                     if (!(q >= 0) || !std::isfinite(q)) {
+                                       g.fail(v, "'rated_flow_m3_s' must be >= 0");
+                                     }
+                                     f.rated_flow_m3_s[a] = q;
+                                   }}};
+                            });
+                          }},
+                     });
+           }},
           {"fopid_p",
            [&](const YAML::Node& n) {
              g.per_axis(n, "fopid_p", [&](std::size_t a) {

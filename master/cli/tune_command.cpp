@@ -68,8 +68,8 @@ std::string merge_gains_sections(const std::string& existing, const std::string&
         std::find_if(merged.begin(), merged.end(), [&](const auto& s) { return s.first == key; });
     if (it == merged.end()) {
       merged.emplace_back(key, text);
-    } else if (key == "settings" && it->second != text) {
-      throw std::runtime_error("the gains file already has different 'settings'");
+    } else if ((key == "settings" || key == "flow_sharing") && it->second != text) {
+      throw std::runtime_error("the gains file already has different '" + key + "'");
     } else {
       std::string comments;
       if (keep_comments) {

@@ -61,6 +61,24 @@ fopid_p:
   std::filesystem::remove(file);
 }
 
+TEST(GainsFile, FlowSharingSetsTheBudgetAndPerAxisRanksAndFlows) {
+  const auto file = write("flow.yaml", R"(flow_sharing:
+  budget_m3_s: 3.5e-3
+  axes:
+    luff: {priority: 5}
+    default: {priority: 2}
+    extension: {rated_flow_m3_s: 2.5e-3}
+)");
+  ControllerConfig c;
+  c.flow.rated_flow_m3_s.assign(kAxisCount, 1e-3);
+  apply_gains_file(file, c);
+  EXPECT_EQ(c.flow.budget_m3_s, 3.5e-3);
+  EXPECT_EQ(c.flow.priority, (std::vector<int>{2, 5, 2, 2, 2, 2, 2}));
+  EXPECT_EQ(c.flow.rated_flow_m3_s[2], 2.5e-3);
+  EXPECT_EQ(c.flow.rated_flow_m3_s[0], 1e-3);  // untouched
+  std::filesystem::remove(file);
+}
+
 TEST(CommandClamp, NarrowsTheOutputRangeAndNeverWidensIt) {
   EXPECT_EQ(clamp_output_range(-1, 1, 0.5), std::pair(-0.5, 0.5));
   EXPECT_EQ(clamp_output_range(-0.2, 1, 0.5), std::pair(-0.2, 0.5));  // asymmetric valve
@@ -95,6 +113,15 @@ TEST(GainsFile, ErrorsNameTheLineAndTheValidKeys) {
               HasSubstr("bad.yaml:2: 'u_max' must be > 0 and finite"));
   EXPECT_THAT(error_of("fopid_p:\n  default:\n    u_max: .nan\n"),
               HasSubstr("bad.yaml:3: 'u_max' must be > 0 and finite"));
+  EXPECT_THAT(error_of("flow_sharing:\n  budget_m3_s: -1\n"),
+              HasSubstr("bad.yaml:2: 'budget_m3_s' must be >= 0 (0 = off)"));
+  EXPECT_THAT(error_of("flow_sharing:\n  axes:\n    fork: {priority: 0}\n"),
+              HasSubstr("bad.yaml:3: 'priority' must be >= 1 (1 = served first)"));
+  EXPECT_THAT(error_of("flow_sharing:\n  axes:\n    fork: {rank: 2}\n"),
+              HasSubstr(":3: unknown key 'rank' in flow_sharing.axes.fork (valid: priority, "
+                        "rated_flow_m3_s)"));
+  EXPECT_THAT(error_of("flow_sharing:\n  pump: 1\n"),
+              HasSubstr(":2: unknown key 'pump' in flow_sharing (valid: axes, budget_m3_s)"));
   ControllerConfig c;
   EXPECT_THROW(apply_gains_file("/nonexistent/gains.yaml", c), std::runtime_error);
 }

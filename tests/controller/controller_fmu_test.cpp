@@ -201,6 +201,26 @@ TEST(JointControllerFmu, FlowSharingServesTheFirstRankAndLeavesTheBoundAlone) {
   // The full-command follower is the bound: every valve fully open.
   EXPECT_EQ(commands("full_command", 2), (std::pair{1.0, 1.0}));
 
+  // The same from a gains file, and visible in the variables.
+  const auto file = std::filesystem::temp_directory_path() / "telecosim-gains-flow.yaml";
+  std::ofstream(file) << "algorithm: pid\npid:\n  default: {kp: 10}\n"
+                         "flow_sharing:\n  budget_m3_s: 0.004\n  axes:\n    slew: {priority: 2}\n";
+  Instance g(controller_fmu(), "g");
+  set_string(g, "gains_file", file.string());
+  initialise(g);
+  EXPECT_EQ(g.get_real("flow_budget_m3_s"), 0.004);
+  int slew_priority = 0;
+  const fmi2ValueReference vr =
+      g.value_reference("flow_priority.slew", fmi2::VariableType::kInteger);
+  g.get_integers(std::span(&vr, 1), std::span(&slew_priority, 1));
+  EXPECT_EQ(slew_priority, 2);
+  g.set_real("ref.slew", 1.0);
+  g.set_real("ref.luff", 1.0);
+  ASSERT_EQ(g.do_step(0.0, 0.01), fmi2OK);
+  EXPECT_EQ(g.get_real("cmd.luff"), 1);
+  EXPECT_NEAR(g.get_real("cmd.slew"), 0.75, 1e-12);
+  std::filesystem::remove(file);
+
   Instance c(controller_fmu(), "c");
   c.set_real("flow_budget_m3_s", 0.004);
   c.set_integer(c.value_reference("flow_priority.fork", fmi2::VariableType::kInteger), 0);

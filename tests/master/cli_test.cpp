@@ -25,6 +25,7 @@ namespace {
 
 using test::TempDir;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 struct Result {
   int exit_code;
@@ -477,6 +478,38 @@ TEST(Cli, ARetuneOnTopOfItsGainsFileKeepsTheFirstTunesRecord) {
   EXPECT_NE(on_top_row[3], on_top_row[2]);
 
   EXPECT_EQ(tune({"--tuning", tuning.string()}), first);
+}
+
+TEST(Cli, ATuneWithFlowSharingWritesItIntoTheGainsFileAndARetuneKeepsIt) {
+  TempDir dir;
+  const auto config = test::lag_scenario("cli_tune_flow.yaml", "");
+  const auto tuning = dir.write("tuning.yaml", test::kTuning);
+  const auto gains = dir.path() / "gains.yaml";
+  auto tune = [&](const std::vector<std::string>& extra) {
+    std::vector<std::string> args{
+        "tune",        config.string(), "--jobs",       "1",
+        "--tuning",    tuning.string(), "--output-dir", (dir.path() / "out").string(),
+        "--gains-out", gains.string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const Result r = telecosim(args, dir);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    std::ifstream in(gains);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+  };
+  const std::string section =
+      "flow_sharing:\n  budget_m3_s: 0.004\n  axes:\n    luff: {priority: 3, rated_flow_m3_s: "
+      "0.001}\n";
+  const std::string first =
+      tune({"--set", "ctrl.flow_budget_m3_s=0.004", "--set", "ctrl.flow_priority.luff=3", "--set",
+            "ctrl.rated_flow_m3_s.luff=1e-3"});
+  EXPECT_THAT(first, HasSubstr(section));
+  // On top of that file, without --set: the file's sharing is the controller's.
+  const std::string on_top = tune({"--set", "ctrl.gains_file=" + gains.string()});
+  EXPECT_THAT(on_top, HasSubstr(section));
+  EXPECT_EQ(on_top.find("flow_sharing:"), on_top.rfind("flow_sharing:"));
+  // Without sharing the file says nothing of it.
+  std::filesystem::remove(gains);
+  EXPECT_THAT(tune({}), Not(HasSubstr("flow_sharing")));
 }
 
 }  // namespace

@@ -84,6 +84,9 @@ class Tuner {
   /// axis's gains of the algorithm (tuned ones from `gains`).
   [[nodiscard]] std::string gains_yaml(const std::vector<double>& gains,
                                        const std::string& header) const;
+  /// The gains file's flow_sharing section, if the controller shares its
+  /// pump flow (flow_budget_m3_s set); "" otherwise.
+  [[nodiscard]] std::string flow_sharing_yaml() const;
 
   [[nodiscard]] const TuningConfig& config() const { return config_; }
   [[nodiscard]] const std::vector<master::Config>& scenarios() const { return engine_.scenarios(); }

@@ -7,8 +7,10 @@
 #include <filesystem>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 #include "telecosim/controller/axes.hpp"
+#include "telecosim/controller/flow_sharing.hpp"
 #include "telecosim/controller/fopid_p.hpp"
 #include "telecosim/controller/pid.hpp"
 
@@ -37,6 +39,9 @@ struct ControllerConfig {
   std::array<FopidGains, kAxisCount> fopid{};
   CommandClamps pid_u_max = kNoClamp;
   CommandClamps fopid_u_max = kNoClamp;
+  /// The pump's share-out among the commands (flow_sharing.hpp): one rated
+  /// flow and one priority per axis; budget 0 = off.
+  FlowSharing flow{0, std::vector<double>(kAxisCount, 0.0), std::vector<int>(kAxisCount, 1)};
 };
 
 /// [output_min, output_max] narrowed to [-u_max, u_max].
@@ -57,9 +62,14 @@ struct ControllerConfig {
 ///     slew: {kp: 3, u_max: 0.5}                  # u_max: the command clamp
 ///   fopid_p:
 ///     default: {kp: 5.98, ki: 4.38, kd: 0.088, lambda: 1.03, mu: 1.47, kpred: 0.5}
+///   flow_sharing:                      # both algorithms
+///     budget_m3_s: 3.333e-3            # 0 = off
+///     axes:
+///       extension: {priority: 2, rated_flow_m3_s: 2e-3}
 /// Keys not given keep their value.
 /// @throws std::runtime_error naming the file and line of an unknown key
-///   (listing the valid ones), a value of the wrong type, or a malformed file.
+///   (listing the valid ones), a value of the wrong type or out of range, or a
+///   malformed file.
 void apply_gains_file(const std::filesystem::path& file, ControllerConfig& config);
 
 }  // namespace telecosim::controller
