@@ -159,18 +159,19 @@ TuningConfig load_tuning_config(const std::filesystem::path& path,
   if (const YAML::Node o = get("objective")) {
     r.keys(o, "objective",
            {"weights", "hold_window_s", "limit_cycle_threshold", "error_floor", "bound_band",
-            "sustain_s", "hold_on_s", "failure_penalty"});
+            "bound_ratio", "sustain_s", "hold_on_s", "failure_penalty"});
     if (const YAML::Node w = o["weights"]) {
       r.keys(w, "objective.weights",
              {"iae", "overshoot", "settling_time", "total_variation", "saturated_fraction",
-              "limit_cycle", "scenario_iae"});
+              "limit_cycle", "scenario_iae", "bound_excess"});
       ObjectiveWeights& ow = c.weights;
-      for (auto [key, target] : {std::pair{"iae", &ow.iae}, std::pair{"overshoot", &ow.overshoot},
-                                 std::pair{"settling_time", &ow.settling_time},
-                                 std::pair{"total_variation", &ow.total_variation},
-                                 std::pair{"saturated_fraction", &ow.saturated_fraction},
-                                 std::pair{"limit_cycle", &ow.limit_cycle},
-                                 std::pair{"scenario_iae", &ow.scenario_iae}}) {
+      for (auto [key, target] :
+           {std::pair{"iae", &ow.iae}, std::pair{"overshoot", &ow.overshoot},
+            std::pair{"settling_time", &ow.settling_time},
+            std::pair{"total_variation", &ow.total_variation},
+            std::pair{"saturated_fraction", &ow.saturated_fraction},
+            std::pair{"limit_cycle", &ow.limit_cycle}, std::pair{"scenario_iae", &ow.scenario_iae},
+            std::pair{"bound_excess", &ow.bound_excess}}) {
         if (const YAML::Node v = w[key]) {
           *target = r.number(v, key);
           if (*target < 0) r.fail(v, std::string("weight '") + key + "' must be >= 0");
@@ -181,8 +182,8 @@ TuningConfig load_tuning_config(const std::filesystem::path& path,
          {std::pair{"hold_window_s", &c.hold_window_s},
           std::pair{"limit_cycle_threshold", &c.limit_cycle_threshold},
           std::pair{"error_floor", &c.error_floor}, std::pair{"bound_band", &c.bound_band},
-          std::pair{"sustain_s", &c.sustain_s}, std::pair{"hold_on_s", &c.hold_on_s},
-          std::pair{"failure_penalty", &c.failure_penalty}}) {
+          std::pair{"bound_ratio", &c.bound_ratio}, std::pair{"sustain_s", &c.sustain_s},
+          std::pair{"hold_on_s", &c.hold_on_s}, std::pair{"failure_penalty", &c.failure_penalty}}) {
       if (const YAML::Node v = o[key]) {
         *target = r.number(v, key);
         if (*target <= 0) r.fail(v, std::string("'") + key + "' must be > 0");

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -122,6 +123,26 @@ TEST(Tune, TheScenarioTermSumsTheScoredAxesBeforeNormalising) {
   const double expected = 0.5 * (luff.iae + extension.iae) / kStop +
                           2 * (luff.iae + extension.iae) / (2 * kStop) +
                           kWeight * (luff.tv + extension.tv) / kStop;
+  EXPECT_NEAR(tuner.objective({1.3, 0.7}), expected, 1e-9 * expected);
+}
+
+/// The bound-excess hinge: per scored axis, w x max(0, IAE / bound - ratio),
+/// with the ratio between the two axes' so that one pays and one does not.
+TEST(Tune, TheBoundExcessTermPaysOnlyForTheAxisBeyondTheRatio) {
+  const LagRun luff = lag_by_hand(1.3), extension = lag_by_hand(0.7, 0.8, 0.6);
+  const double l = luff.iae / kStop, e = extension.iae / kStop;  // normaliser: error_floor x T
+  ASSERT_NE(l, e);
+  char ratio[32];
+  std::snprintf(ratio, sizeof ratio, "%.17g", 0.5 * (l + e));
+  std::string tuning = kTuning;
+  replace(tuning, "weights: {iae: 1,",
+          "bound_ratio: " + std::string(ratio) + "\n    weights: {iae: 0.5, bound_excess: 3,");
+  const fs::path file = two_lags("tune_two_lags_excess.yaml", tuning);
+  Tuner tuner({file}, load_tuning_config(file), 1);
+  const double r = std::strtod(ratio, nullptr);
+  const double expected =
+      0.5 * (l + e) + 3 * std::abs(l - e) / 2 + kWeight * (luff.tv + extension.tv) / kStop;
+  EXPECT_NEAR(3 * (std::max(0.0, l - r) + std::max(0.0, e - r)), 3 * std::abs(l - e) / 2, 1e-12);
   EXPECT_NEAR(tuner.objective({1.3, 0.7}), expected, 1e-9 * expected);
 }
 

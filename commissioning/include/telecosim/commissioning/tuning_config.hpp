@@ -29,7 +29,9 @@ struct GainBounds {
 /// overshoot / 100 %, settling time / duration, command total variation per
 /// second, saturated fraction, limit-cycle amplitude / its threshold; and
 /// per scenario, the IAE summed over its scored axes / the same sum of the
-/// full-command follower (Table 2's IAE: the metre axes weigh as they do there).
+/// full-command follower (Table 2's IAE: the metre axes weigh as they do there);
+/// per scored axis, how far its IAE / bound IAE exceeds bound_ratio (a hinge,
+/// 0 below it: the held-out verdict's "within 1.5x of the bound").
 struct ObjectiveWeights {
   double iae = 1;
   double overshoot = 0;
@@ -38,6 +40,7 @@ struct ObjectiveWeights {
   double saturated_fraction = 0;
   double limit_cycle = 2;
   double scenario_iae = 0;
+  double bound_excess = 0;
 };
 
 enum class Risk { kMean, kMeanPlusStd, kCvar };
@@ -99,6 +102,7 @@ struct TuningConfig {
   double limit_cycle_threshold = 1e-3;  ///< rad or m: RMS about the mean that counts as sustained
   double error_floor = 1e-3;            ///< rad or m, normalises an axis that holds still
   double bound_band = 5e-3;  ///< rad or m: the full-command follower drives again beyond it
+  double bound_ratio = 1.5;  ///< IAE / bound IAE above which bound_excess counts
   /// Held-out runs hold on this long past their stop time before the
   /// limit-cycle window: a slow settling, or a swinging load's sway that
   /// dies out, is not a sustained cycle; a cycle that builds up slowly is.
