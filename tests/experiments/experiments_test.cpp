@@ -330,6 +330,24 @@ TEST_P(Experiments, TheShippedTunedGainsSustainNoLimitCycle) {
   EXPECT_GT(std::ranges::max(cycling | std::views::values), 1e-3);
 }
 
+// Flow sharing by priority (examples/gains/flow_sharing.yaml, the Table 1
+// gains): the slew and the extension are served before the fork and the
+// luff, so in the step response, where the four ask 476 L/min of a 200 L/min
+// pump, the extension is faster and the luff slower than with the valves'
+// proportional sharing.
+TEST_P(Experiments, FlowSharingGivesTheExtensionThePumpAndTheLuffWaits) {
+  const double stop = 12;
+  const std::string shared =
+      "ctrl.gains_file=" + (fs::path(TELECOSIM_EXAMPLES_DIR) / "gains/flow_sharing.yaml").string();
+  const CsvTable valves = run_example("step_response.yaml", GetParam(), stop);
+  const CsvTable ecu = run_example("step_response.yaml", GetParam(), stop, {shared});
+  // Measured: PID extension 2.71 -> 2.48, luff 0.61 -> 0.78; FOPID-P 2.66 ->
+  // 2.00 and 0.37 -> 0.51 (the Table 1 PID's commands are rarely full).
+  EXPECT_LT(iae(ecu, "extension"), 0.95 * iae(valves, "extension"));
+  EXPECT_GT(iae(ecu, "luff"), 1.1 * iae(valves, "luff"));
+  EXPECT_LT(iae(ecu), iae(valves));
+}
+
 // Each component's FMI 3.0 build (same variable table, other C API) gives
 // the FMI 2.0 run to the last bit, alone and mixed with FMI 2.0 components.
 TEST_P(Experiments, TheFmi3BuildsGiveTheFmi2RunBitForBit) {
