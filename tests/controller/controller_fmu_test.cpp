@@ -30,6 +30,18 @@ void initialise(Instance& i) {
   i.exit_initialization_mode();
 }
 
+/// The error that leaving initialisation raises, or "" if there is none.
+std::string initialisation_error(Instance& i) {
+  i.setup_experiment(0.0);
+  i.enter_initialization_mode();
+  try {
+    i.exit_initialization_mode();
+  } catch (const FmiCallError& e) {
+    return e.what();
+  }
+  return "";
+}
+
 void set_string(Instance& i, const char* name, const std::string& value) {
   i.set_string(i.value_reference(name, fmi2::VariableType::kString), value);
 }
@@ -97,14 +109,7 @@ TEST(JointControllerFmu, BadParametersFailAtInitialisationWithTheReason) {
   auto expect_init_error = [](auto configure, const std::string& expected) {
     Instance c(controller_fmu(), "c");
     configure(c);
-    c.setup_experiment(0.0);
-    c.enter_initialization_mode();
-    try {
-      c.exit_initialization_mode();
-      ADD_FAILURE() << "no error for " << expected;
-    } catch (const FmiCallError& e) {
-      EXPECT_THAT(e.what(), HasSubstr(expected));
-    }
+    EXPECT_THAT(initialisation_error(c), HasSubstr(expected));
   };
   expect_init_error([](Instance& c) { c.set_real("derivative_filter_time_constant_s", -0.1); },
                     "derivative_filter_time_constant_s must be >= 0 (got -0.1)");
@@ -164,14 +169,7 @@ TEST(JointControllerFmu, TheActiveAlgorithmsCommandClampNarrowsTheOutputRange) {
   Instance c(controller_fmu(), "c");
   c.set_real("pid.u_max.luff", 0.0);
   set_string(c, "algorithm", "pid");
-  c.setup_experiment(0.0);
-  c.enter_initialization_mode();
-  try {
-    c.exit_initialization_mode();
-    ADD_FAILURE() << "u_max = 0 accepted";
-  } catch (const FmiCallError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("axis luff: u_max must be > 0 and finite (got 0"));
-  }
+  EXPECT_THAT(initialisation_error(c), HasSubstr("axis luff: u_max must be > 0 and finite (got 0"));
 }
 
 TEST(JointControllerFmu, FlowSharingServesTheFirstRankAndLeavesTheBoundAlone) {
@@ -224,14 +222,8 @@ TEST(JointControllerFmu, FlowSharingServesTheFirstRankAndLeavesTheBoundAlone) {
   Instance c(controller_fmu(), "c");
   c.set_real("flow_budget_m3_s", 0.004);
   c.set_integer(c.value_reference("flow_priority.fork", fmi2::VariableType::kInteger), 0);
-  c.setup_experiment(0.0);
-  c.enter_initialization_mode();
-  try {
-    c.exit_initialization_mode();
-    ADD_FAILURE() << "flow priority 0 accepted";
-  } catch (const FmiCallError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("flow_priority.fork must be >= 1 (1 = served first), got 0"));
-  }
+  EXPECT_THAT(initialisation_error(c),
+              HasSubstr("flow_priority.fork must be >= 1 (1 = served first), got 0"));
 }
 
 TEST(JointControllerFmu, EstopLatchesZeroCommand) {

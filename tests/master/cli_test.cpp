@@ -432,6 +432,21 @@ std::vector<std::string> report_row(const std::filesystem::path& report,
 /// record of how the gains it started from were made and adds its own, and
 /// its report's baseline is the gains it started from; a tune from the
 /// scenario's own gains into that file starts the record anew.
+/// `tune config` on one thread into dir/out and `gains`, with `extra`
+/// arguments; the gains file it wrote.
+std::string tuned_gains_text(const TempDir& dir, const std::filesystem::path& config,
+                             const std::filesystem::path& gains,
+                             const std::vector<std::string>& extra) {
+  std::vector<std::string> args{"tune",        config.string(), "--jobs",
+                                "1",           "--output-dir",  (dir.path() / "out").string(),
+                                "--gains-out", gains.string()};
+  args.insert(args.end(), extra.begin(), extra.end());
+  const Result r = telecosim(args, dir);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(gains);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
 TEST(Cli, ARetuneOnTopOfItsGainsFileKeepsTheFirstTunesRecord) {
   TempDir dir;
   // Scored axes are named by the measured variable's last part.
@@ -450,14 +465,7 @@ TEST(Cli, ARetuneOnTopOfItsGainsFileKeepsTheFirstTunesRecord) {
   const auto gains = dir.path() / "gains.yaml";
   const auto report = dir.path() / "out" / "report_pid.md";
   auto tune = [&](const std::vector<std::string>& extra) {
-    std::vector<std::string> args{"tune",        config.string(), "--jobs",
-                                  "1",           "--output-dir",  (dir.path() / "out").string(),
-                                  "--gains-out", gains.string()};
-    args.insert(args.end(), extra.begin(), extra.end());
-    const Result r = telecosim(args, dir);
-    EXPECT_EQ(r.exit_code, 0) << r.output;
-    std::ifstream in(gains);
-    return std::string((std::istreambuf_iterator<char>(in)), {});
+    return tuned_gains_text(dir, config, gains, extra);
   };
   const std::string first = tune({"--tuning", tuning.string()});
   const auto first_row = report_row(report, "cli_tune_on_top");
@@ -485,16 +493,9 @@ TEST(Cli, ATuneWithFlowSharingWritesItIntoTheGainsFileAndARetuneKeepsIt) {
   const auto config = test::lag_scenario("cli_tune_flow.yaml", "");
   const auto tuning = dir.write("tuning.yaml", test::kTuning);
   const auto gains = dir.path() / "gains.yaml";
-  auto tune = [&](const std::vector<std::string>& extra) {
-    std::vector<std::string> args{
-        "tune",        config.string(), "--jobs",       "1",
-        "--tuning",    tuning.string(), "--output-dir", (dir.path() / "out").string(),
-        "--gains-out", gains.string()};
-    args.insert(args.end(), extra.begin(), extra.end());
-    const Result r = telecosim(args, dir);
-    EXPECT_EQ(r.exit_code, 0) << r.output;
-    std::ifstream in(gains);
-    return std::string((std::istreambuf_iterator<char>(in)), {});
+  auto tune = [&](std::vector<std::string> extra) {
+    extra.insert(extra.begin(), {"--tuning", tuning.string()});
+    return tuned_gains_text(dir, config, gains, extra);
   };
   const std::string section =
       "flow_sharing:\n  budget_m3_s: 0.004\n  axes:\n    luff: {priority: 3, rated_flow_m3_s: "
