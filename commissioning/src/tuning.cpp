@@ -460,30 +460,26 @@ std::string Tuner::gains_yaml(const std::vector<double>& gains, const std::strin
   }
   std::string settings;
   for (const std::string& key : kSettings) {
-    const auto value = controller_settings_.find(key);
-    const auto start = controller_starts_.find(key);
-    if (value == controller_settings_.end()) continue;
-    if (start != controller_starts_.end() && same_value(start->second, value->second)) continue;
-    settings += "  " + key + ": " + value->second + "\n";
+    if (const std::string* value = changed_setting(key))
+      settings += "  " + key + ": " + *value + "\n";
   }
   if (!settings.empty()) out << "settings:\n" << settings;
   out << flow_sharing_yaml();
   return out.str();
 }
 
+const std::string* Tuner::changed_setting(const std::string& name) const {
+  const auto value = controller_settings_.find(name);
+  const auto start = controller_starts_.find(name);
+  if (value == controller_settings_.end()) return nullptr;
+  if (start != controller_starts_.end() && same_value(start->second, value->second)) return nullptr;
+  return &value->second;
+}
+
 std::string Tuner::flow_sharing_yaml() const {
   // Written when the tune ran with flow sharing (--set or the gains file it
   // started from): the shared pump is part of the controller that transfers.
-  const auto changed = [&](const std::string& name) -> const std::string* {
-    const auto value = controller_settings_.find(name);
-    const auto start = controller_starts_.find(name);
-    if (value == controller_settings_.end()) return nullptr;
-    if (start != controller_starts_.end() && same_value(start->second, value->second)) {
-      return nullptr;
-    }
-    return &value->second;
-  };
-  const std::string* budget = changed("flow_budget_m3_s");
+  const std::string* budget = changed_setting("flow_budget_m3_s");
   if (budget == nullptr) return "";
   std::string out =
       "flow_sharing:\n  budget_m3_s: " + exact_number(std::stod(*budget)) + "\n  axes:\n";
@@ -491,8 +487,8 @@ std::string Tuner::flow_sharing_yaml() const {
     std::string keys;
     const std::string priority = std::string("flow_priority.") + axis;
     const std::string flow = std::string("rated_flow_m3_s.") + axis;
-    if (const std::string* p = changed(priority)) keys += "priority: " + *p;
-    if (const std::string* q = changed(flow))
+    if (const std::string* p = changed_setting(priority)) keys += "priority: " + *p;
+    if (const std::string* q = changed_setting(flow))
       keys += (keys.empty() ? "" : ", ") + ("rated_flow_m3_s: " + exact_number(std::stod(*q)));
     if (!keys.empty()) out += "    " + std::string(axis) + ": {" + keys + "}\n";
   }

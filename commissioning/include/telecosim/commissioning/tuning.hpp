@@ -87,6 +87,9 @@ class Tuner {
   /// The gains file's flow_sharing section, if the controller shares its
   /// pump flow (flow_budget_m3_s set); "" otherwise.
   [[nodiscard]] std::string flow_sharing_yaml() const;
+  /// The controller's value of a parameter where it differs from the FMU's
+  /// start value (nullptr where it does not, or there is no such parameter).
+  [[nodiscard]] const std::string* changed_setting(const std::string& name) const;
 
   [[nodiscard]] const TuningConfig& config() const { return config_; }
   [[nodiscard]] const std::vector<master::Config>& scenarios() const { return engine_.scenarios(); }
