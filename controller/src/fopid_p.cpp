@@ -91,6 +91,7 @@ double FopidP::update(double error, double measurement) {
     integrator_input_[i] = x;
     x = integrator_state_[i];
   }
+  integration_step_ = integrator_state_.back() - last_integrator_before;
 
   // Derivative path: backward differences, fractional residual, roll-off.
   double d = settings_.derivative_on_measurement ? -measurement : error;
@@ -125,6 +126,7 @@ double FopidP::update(double error, double measurement) {
       if (u != u_sat && error * (u - u_sat) > 0) {
         // Freeze the last integrator: integrating would deepen saturation.
         integrator_state_.back() = last_integrator_before;
+        integration_step_ = 0;
         u = gains_.kp * error + gains_.ki * integrator_state_.back() + gains_.kd * v + prediction;
         u_sat = std::clamp(u, settings_.output_min, settings_.output_max);
       }
@@ -142,6 +144,14 @@ double FopidP::update(double error, double measurement) {
             .output = u_sat,
             .saturated = u != u_sat};
   return u_sat;
+}
+
+void FopidP::track(double applied) {
+  const double error = previous_error_;  // e_n of the last update
+  if (settings_.anti_windup == AntiWindup::kNone || error * (terms_.output - applied) <= 0) return;
+  integrator_state_.back() -= integration_step_;
+  integration_step_ = 0;
+  terms_.integral = gains_.ki * integrator_state_.back();
 }
 
 void FopidP::save_state(std::vector<double>& out) const {

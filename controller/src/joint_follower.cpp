@@ -175,6 +175,7 @@ void JointFollower::update(const FollowerInput& in, std::span<AxisOutput> out) {
       u = std::clamp(u, previous_command_[i] - step, previous_command_[i] + step);
     }
     previous_command_[i] = u;
+    std::visit([u](auto& l) { l.track(u); }, laws_[i]);
     const ControllerTerms& terms = terms_of(laws_[i]);
     out[i] = {u, out[i].error, terms, terms.saturated || u != law_output_[i]};
   }

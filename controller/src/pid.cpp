@@ -42,8 +42,10 @@ void Pid::reset() {
 double Pid::update(double error, double measurement) {
   const double h = settings_.sample_period_s;
   const double integral_before = integral_;
+  integration_step_ = 0;
   if (started_) {
-    integral_ += gains_.ki * 0.5 * h * (error + previous_error_);  // (6)
+    integration_step_ = gains_.ki * 0.5 * h * (error + previous_error_);
+    integral_ += integration_step_;  // (6)
   } else {
     // First sample: the integral from t_0 to t_0 is 0 and e_{-1} = e_0.
     started_ = true;
@@ -66,6 +68,7 @@ double Pid::update(double error, double measurement) {
     case AntiWindup::kConditionalIntegration:
       if (u != u_sat && error * (u - u_sat) > 0) {
         integral_ = integral_before;  // freeze: integrating would deepen saturation
+        integration_step_ = 0;
         u = gains_.kp * error + integral_ + gains_.kd * v;
         u_sat = std::clamp(u, settings_.output_min, settings_.output_max);
       }
@@ -82,6 +85,14 @@ double Pid::update(double error, double measurement) {
             .output = u_sat,
             .saturated = u != u_sat};
   return u_sat;
+}
+
+void Pid::track(double applied) {
+  const double error = previous_error_;  // e_n of the last update
+  if (settings_.anti_windup == AntiWindup::kNone || error * (terms_.output - applied) <= 0) return;
+  integral_ -= integration_step_;
+  integration_step_ = 0;
+  terms_.integral = integral_;
 }
 
 void Pid::save_state(std::vector<double>& out) const {

@@ -23,6 +23,11 @@ TEST(FopidP, IntegerOrdersWithoutPredictionReproduceThePid) {
     for (int n = 0; n < 3000; ++n) {
       const double x = e(rng);
       ASSERT_NEAR(fopid.update(x), pid.update(x), 1e-12) << n << " " << to_string(strategy);
+      // A downstream cut on every third sample: the same freeze.
+      const double cut = n % 3 == 0 ? 0.3 : 1.0;
+      pid.track(cut * pid.terms().output);
+      fopid.track(cut * fopid.terms().output);
+      ASSERT_NEAR(fopid.terms().integral, pid.terms().integral, 1e-12) << n;
     }
   }
 }

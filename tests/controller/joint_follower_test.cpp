@@ -142,6 +142,27 @@ TEST(JointFollower, FlowSharingCutsTheLowerRankAfterTheOutputLimitsAndBeforeTheS
   }
 }
 
+TEST(JointFollower, AnAxisWaitingForFlowDoesNotWindUp) {
+  LoopSettings s;
+  std::vector<AxisLaw> laws(2, Pid({.kp = 1, .ki = 2, .kd = 0}, s));
+  // Budget 1 = axis 0 at full command: axis 1 (rank 2) gets nothing.
+  JointFollower f({{}, {}}, std::move(laws), 0.01, 1.0,
+                  {.budget_m3_s = 1, .rated_flow_m3_s = {1, 1}, .priority = {1, 2}});
+  Io io;
+  io.ref = {1, 0.2};
+  for (int n = 0; n < 50; ++n) {
+    f.update(io.input(), io.out);
+    ASSERT_EQ(io.out[1].command, 0) << n;
+    ASSERT_EQ(io.out[1].terms.integral, 0) << n;
+  }
+  // Axis 0 there: axis 1 gets its flow and integrates from 0, K_i h e per
+  // sample (without the freeze it would start from 50 x 0.004 = 0.2).
+  io.q[0] = 1;
+  for (int n = 0; n < 10; ++n) f.update(io.input(), io.out);
+  EXPECT_NEAR(io.out[1].terms.integral, 10 * 2 * 0.01 * 0.2, 1e-12);
+  EXPECT_NEAR(io.out[1].command, 0.2 + 10 * 2 * 0.01 * 0.2, 1e-12);
+}
+
 TEST(JointFollower, WaypointsAdvanceOnlyWithinTolerance) {
   auto f = make({{.tolerance = 0.01}, {.kind = AxisKind::kPrismatic, .tolerance = 0.05}});
   f.start_trajectory({{"slew", "luff"}, {{1.0, {0.5, 2.0}}, {2.0, {1.0, 3.0}}}});

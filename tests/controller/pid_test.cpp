@@ -105,6 +105,41 @@ TEST(Pid, ConditionalIntegrationFreezesWhileSaturated) {
   EXPECT_GT(edge.terms().integral, 0.5 - 2 * 0.01);
 }
 
+TEST(Pid, ACommandCutDownstreamFreezesTheIntegral) {
+  for (AntiWindup strategy : {AntiWindup::kBackCalculation, AntiWindup::kConditionalIntegration}) {
+    LoopSettings s;
+    s.anti_windup = strategy;
+    Pid pid({.kp = 0.1, .ki = 2, .kd = 0}, s);
+    (void)pid.update(0.5);  // the integral starts at 0
+    // Cut to 0.02 of the 0.05 asked for (e > 0): the integral stays at 0.
+    for (int n = 0; n < 100; ++n) {
+      (void)pid.update(0.5);
+      pid.track(0.02);
+      ASSERT_EQ(pid.terms().integral, 0.0) << n << " " << to_string(strategy);
+    }
+    // Given what it asks: eq. 6 again, K_i h e = 0.01 per sample.
+    (void)pid.update(0.5);
+    pid.track(pid.terms().output);
+    EXPECT_NEAR(pid.terms().integral, 0.01, 1e-15);
+    // A command cut the error pulls away from (e < 0, the valve got more
+    // than asked) does not freeze: integrating closes the gap.
+    (void)pid.update(-0.5);  // trapezoid of 0.5 and -0.5: no step
+    pid.track(pid.terms().output);
+    (void)pid.update(-0.5);
+    pid.track(pid.terms().output - 0.1);
+    EXPECT_NEAR(pid.terms().integral, 0.01 - 0.01, 1e-15);
+  }
+  // Without anti-windup nothing is undone.
+  LoopSettings none;
+  none.anti_windup = AntiWindup::kNone;
+  Pid pid({.kp = 0.1, .ki = 2, .kd = 0}, none);
+  for (int n = 0; n <= 10; ++n) {
+    (void)pid.update(0.5);
+    pid.track(0);
+  }
+  EXPECT_NEAR(pid.terms().integral, 10 * 0.01, 1e-14);
+}
+
 TEST(Pid, DerivativeOnMeasurementIgnoresSetPointSteps) {
   LoopSettings s = wide();
   s.derivative_on_measurement = true;

@@ -57,6 +57,9 @@ class FopidP {
   FopidP(const FopidGains& gains, const LoopSettings& settings);
 
   [[nodiscard]] double update(double error, double measurement = 0.0);
+  /// After update(): the command the valve received. As Pid::track, on the
+  /// last integrator's step.
+  void track(double applied);
   [[nodiscard]] const ControllerTerms& terms() const { return terms_; }
   void reset();
   /// Change K_p, K_i, K_d, K_pred between samples. The orders are
@@ -74,6 +77,7 @@ class FopidP {
   FractionalOperator integral_residual_;
   FractionalOperator derivative_residual_;
   std::vector<double> integrator_state_;  ///< x_i of each trapezoidal stage
+  double integration_step_ = 0;           ///< the last stage's step in the last update
   std::vector<double> integrator_input_;  ///< previous input of each stage
   std::vector<double> difference_input_;  ///< previous input of each difference
   FirstOrderFilter derivative_filter_;

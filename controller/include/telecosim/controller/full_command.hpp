@@ -25,6 +25,8 @@ class FullCommand {
   /// One sample: output_max (e > 0) or output_min (e < 0) from when |e|
   /// exceeds the band until e changes sign (the set point is reached), else 0.
   double update(double error, double measurement);
+  /// No integral to protect: the command does not depend on what was applied.
+  void track(double /*applied*/) {}
   [[nodiscard]] const ControllerTerms& terms() const { return terms_; }
   void reset();
   void save_state(std::vector<double>& out) const;

@@ -53,6 +53,15 @@ class Pid {
   /// derivative_on_measurement). @return u_n^sat.
   [[nodiscard]] double update(double error, double measurement = 0.0);
 
+  /// After update(): the command the valve received, after limits this law
+  /// does not see (flow sharing, the slew limit). If it differs from the
+  /// output and the error pushes further past it, this sample's integration
+  /// (eq. 6) is undone, whatever the anti-windup (none: nothing is undone).
+  /// Why not back-calculation toward it: the cut is set by the other axes'
+  /// demand, and unwinding toward it would leave the axis without its
+  /// integral once the flow returns.
+  void track(double applied);
+
   [[nodiscard]] const ControllerTerms& terms() const { return terms_; }
   /// Forget everything; the next update starts afresh.
   void reset();
@@ -68,7 +77,8 @@ class Pid {
   PidGains gains_;
   LoopSettings settings_;
   FirstOrderFilter derivative_filter_;
-  double integral_ = 0;  ///< I_n, in output units
+  double integral_ = 0;          ///< I_n, in output units
+  double integration_step_ = 0;  ///< what eq. 6 added in the last update
   double previous_error_ = 0;
   double previous_measurement_ = 0;
   bool started_ = false;
