@@ -89,7 +89,7 @@ TuningConfig load_tuning_config(const std::filesystem::path& path,
   const YAML::Node t = root.IsMap() ? root["tuning"] : YAML::Node(YAML::NodeType::Undefined);
   if (t) {
     r.keys(t, "tuning",
-           {"controller", "plant", "algorithm", "axes", "free", "free_axes", "objective",
+           {"controller", "plant", "algorithm", "axes", "free", "free_axes", "start", "objective",
             "randomisation", "optimiser", "held_out"});
   }
   auto get = [&](const char* key) { return t ? t[key] : YAML::Node(YAML::NodeType::Undefined); };
@@ -155,6 +155,16 @@ TuningConfig load_tuning_config(const std::filesystem::path& path,
       }
     }
     for (auto& [_, g] : c.free) g.axes = axes;
+  }
+  if (const YAML::Node n = get("start")) {
+    const std::string start = r.text(n, "start");
+    if (start != "controller" && start != "pid") {
+      r.fail(n, "unknown start '" + start + "' (valid: controller, pid)");
+    }
+    if (start == "pid" && c.algorithm != "fopid_p") {
+      r.fail(n, "'start: pid' is for tuning the fopid_p (this tune is " + c.algorithm + ")");
+    }
+    c.start_from_pid = start == "pid";
   }
   if (const YAML::Node o = get("objective")) {
     r.keys(o, "objective",

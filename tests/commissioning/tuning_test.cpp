@@ -196,6 +196,28 @@ TEST(Tune, TheCommandClampIsAFreeGainTheGainsFileCarries) {
   EXPECT_NE(yaml.find("slew: {kp: 1, ki: 3, kd: 0.0737}"), std::string::npos) << yaml;
 }
 
+/// `start: pid`: the FOPID-P search starts at the PID's gains with integer
+/// orders and no prediction, the same law, so it scores as the P loop by hand.
+TEST(Tune, AFopidTuneStartedFromThePidScoresAsThePid) {
+  std::string tuning = kTuning;
+  replace(tuning, "algorithm: pid", "algorithm: fopid_p");
+  replace(tuning, "  free: {kp: {low: 0.1, high: 3.0}}\n", "  start: pid\n");
+  const fs::path file = lag_scenario("tune_lag_start_pid.yaml", tuning);
+  {
+    std::ifstream in(file);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    replace(text, "pid.ki.luff: 0", "pid.kp.luff: 1.7, pid.ki.luff: 0");
+    std::ofstream(file) << text;
+  }
+  Tuner tuner({file}, load_tuning_config(file), 1);
+  ASSERT_EQ(tuner.variables(),
+            (std::vector<std::string>{"fopid.kd.luff", "fopid.ki.luff", "fopid.kp.luff",
+                                      "fopid.kpred.luff", "fopid.lambda.luff", "fopid.mu.luff"}));
+  EXPECT_EQ(tuner.baseline(), (std::vector<double>{0, 0, 1.7, 0, 1, 1}));
+  EXPECT_NEAR(tuner.objective(tuner.baseline()), objective_by_hand(1.7),
+              1e-9 * objective_by_hand(1.7));
+}
+
 TEST(Tune, ACandidateWhoseRunFailsIsScoredAsALoss) {
   std::string fopid = kTuning;
   fopid.replace(fopid.find("algorithm: pid"), 14, "algorithm: fopid_p");
@@ -279,6 +301,12 @@ TEST(TuningConfig, BadSectionsNameFileAndLine) {
   const std::string free_axis = error_of("tuning:\n  axes: [luff]\n  free_axes: [slew]\n");
   EXPECT_NE(free_axis.find(where + "21: 'free_axes': axis 'slew' is not tuned"), std::string::npos)
       << free_axis;
+  EXPECT_NE(error_of("tuning:\n  algorithm: pid\n  start: pid\n")
+                .find(where + "21: 'start: pid' is for tuning the fopid_p (this tune is pid)"),
+            std::string::npos);
+  EXPECT_NE(error_of("tuning:\n  start: table1\n")
+                .find(where + "20: unknown start 'table1' (valid: controller, pid)"),
+            std::string::npos);
   const std::string both =
       error_of("tuning:\n  free: {kp: {low: 1, high: 2}}\n  free_axes: [slew]\n");
   EXPECT_NE(both.find(where + "21: 'free_axes' is for the default free gains"), std::string::npos)
