@@ -226,13 +226,22 @@ Tuner::Tuner(const std::vector<std::filesystem::path>& files, TuningConfig confi
                                "' (tuning.controller)");
     }
   }
-  // The FOPID-P with lambda = mu = 1 and K_pred = 0 is the PID of the same
-  // K_p, K_i, K_d (and u_max).
-  auto pid_start = [&](const std::string& gain, const std::string& axis) {
-    if (gain == "lambda" || gain == "mu") return 1.0;
-    if (gain == "kpred") return 0.0;
-    return std::stod(controller_settings_.at(gain_variable("pid", gain, axis)));
-  };
+  if (config_.start_from_pid) {
+    // The FOPID-P with lambda = mu = 1 and K_pred = 0 is the PID of the same
+    // K_p, K_i, K_d and u_max: every axis starts as the controller's PID.
+    for (auto& [name, value] : controller_settings_) {
+      if (!name.starts_with("fopid.")) continue;
+      const std::size_t dot = name.find('.', 6);
+      const std::string gain = name.substr(6, dot - 6);
+      if (gain == "lambda" || gain == "mu") {
+        value = "1";
+      } else if (gain == "kpred") {
+        value = "0";
+      } else {
+        value = controller_settings_.at("pid." + name.substr(6));
+      }
+    }
+  }
   for (const std::string& a : config_.axes) {
     for (const auto& [gain, bounds] : config_.free) {
       if (!bounds.axes.empty() &&
@@ -247,7 +256,7 @@ Tuner::Tuner(const std::vector<std::filesystem::path>& files, TuningConfig confi
       }
       variables_.push_back(v);
       bounds_.push_back(bounds);
-      baseline_.push_back(config_.start_from_pid ? pid_start(gain, a) : std::stod(it->second));
+      baseline_.push_back(std::stod(it->second));
     }
   }
 

@@ -216,6 +216,11 @@ TEST(Tune, AFopidTuneStartedFromThePidScoresAsThePid) {
   EXPECT_EQ(tuner.baseline(), (std::vector<double>{0, 0, 1.7, 0, 1, 1}));
   EXPECT_NEAR(tuner.objective(tuner.baseline()), objective_by_hand(1.7),
               1e-9 * objective_by_hand(1.7));
+  // The axes not tuned are the PID too (its Table 1 defaults).
+  const std::string yaml = tuner.gains_yaml(tuner.baseline(), "test");
+  EXPECT_NE(yaml.find("slew: {kp: 1, ki: 3, kd: 0.0737, lambda: 1, mu: 1, kpred: 0}"),
+            std::string::npos)
+      << yaml;
 }
 
 TEST(Tune, ACandidateWhoseRunFailsIsScoredAsALoss) {

@@ -97,9 +97,10 @@ struct TuningConfig {
   /// bounds, per tuned axis. Default per algorithm (docs/tuning.md);
   /// `free_axes` keeps the default gains free on those axes only.
   std::map<std::string, GainBounds> free;
-  /// FOPID-P only: start the search at the controller's PID gains with
-  /// lambda = mu = 1 and K_pred = 0, the same law (docs/controllers.md), so
-  /// that a FOPID-P tune goes on from where a PID tune ended.
+  /// FOPID-P only: every axis starts as the controller's PID (its K_p, K_i,
+  /// K_d and u_max with lambda = mu = 1 and K_pred = 0, the same law;
+  /// docs/controllers.md), so that a FOPID-P tune goes on from where a PID
+  /// tune ended. The gains not free stay the PID's.
   bool start_from_pid = false;
   ObjectiveWeights weights;
   double hold_window_s = 3;             ///< the final window in which a limit cycle is measured
