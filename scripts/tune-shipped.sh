@@ -1,28 +1,38 @@
 #!/usr/bin/env bash
-# Re-creates examples/gains/tuned.yaml: tunes the PID and the FOPID-P on the
-# three Table 2 scenarios (randomised payload, configuration and twin
-# parameters; docs/tuning.md; the settings in examples/tuning/shipped.yaml),
-# re-tunes each one's slew and basket with a long hold on top
-# (examples/tuning/long_hold.yaml), then compares all four controllers on
-# the held-out trials. Run it again whenever the twin changes. Reports and
-# the convergence history go to results/tune/.
+# Re-creates examples/gains/tuned.yaml (docs/tuning.md, "The shipped tune"),
+# on the three Table 2 scenarios with randomised payload, configuration and
+# twin parameters:
+#   1. the PID, every axis (examples/tuning/shipped.yaml);
+#   2. on top, its slew and basket with a long hold (examples/tuning/long_hold.yaml);
+#   3. on top, with the controller's flow sharing (examples/gains/flow_sharing.yaml,
+#      appended to the gains file), its slew, luff and extension
+#      (examples/tuning/flow_sharing.yaml);
+#   4. the FOPID-P, starting as that PID (examples/tuning/fopid_from_pid.yaml);
+# then compares Table 1 and the tuned gains of both on the held-out trials.
+# Run it again whenever the twin changes. Reports and the convergence
+# history go to results/tune/.
 #   scripts/tune-shipped.sh            # this machine's cores
 #   MPIRUN="mpirun -n 2" scripts/tune-shipped.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scenarios=(examples/step_response.yaml examples/disturbance.yaml examples/variable_setpoint.yaml)
-tune=(${MPIRUN:-} build/default/master/telecosim tune --tuning examples/tuning/shipped.yaml "${scenarios[@]}"
-      --output-dir results/tune --gains-out examples/gains/tuned.yaml)
-hold=(${MPIRUN:-} build/default/master/telecosim tune --tuning examples/tuning/long_hold.yaml "${scenarios[@]}"
-      --set ctrl.gains_file=examples/gains/tuned.yaml --output-dir results/tune/long_hold
-      --gains-out examples/gains/tuned.yaml)
-rm -f examples/gains/tuned.yaml
-for algorithm in pid fopid_p; do
-  start=$SECONDS
-  "${tune[@]}" --algorithm $algorithm
-  first=$((SECONDS - start))
-  "${hold[@]}" --algorithm $algorithm
-  echo "$algorithm: first stage $first s, second stage $((SECONDS - start - first)) s" >&2
-done
+gains=examples/gains/tuned.yaml
+tune() {
+  local tuning=$1 output=$2
+  shift 2
+  ${MPIRUN:-} build/default/master/telecosim tune --tuning "$tuning" "${scenarios[@]}" \
+    --output-dir "$output" --gains-out $gains "$@"
+}
+rm -f $gains
+start=$SECONDS
+tune examples/tuning/shipped.yaml results/tune --algorithm pid
+tune examples/tuning/long_hold.yaml results/tune/long_hold --set ctrl.gains_file=$gains --algorithm pid
+sed -n '/^flow_sharing:/,$p' examples/gains/flow_sharing.yaml >> $gains
+tune examples/tuning/flow_sharing.yaml results/tune/flow_sharing --set ctrl.gains_file=$gains \
+  --algorithm pid
+pid=$((SECONDS - start))
+tune examples/tuning/fopid_from_pid.yaml results/tune/fopid_p --set ctrl.gains_file=$gains \
+  --algorithm fopid_p
+echo "pid: $pid s; fopid_p (from the pid): $((SECONDS - start - pid)) s" >&2
 ${MPIRUN:-} build/default/master/telecosim tune "${scenarios[@]}" --output-dir results/tune \
-  --evaluate pid,fopid_p,pid@examples/gains/tuned.yaml,fopid_p@examples/gains/tuned.yaml
+  --evaluate pid,fopid_p,pid@$gains,fopid_p@$gains

@@ -341,11 +341,11 @@ TEST_P(Experiments, FlowSharingGivesTheExtensionThePumpAndTheLuffWaits) {
       "ctrl.gains_file=" + (fs::path(TELECOSIM_EXAMPLES_DIR) / "gains/flow_sharing.yaml").string();
   const CsvTable valves = run_example("step_response.yaml", GetParam(), stop);
   const CsvTable ecu = run_example("step_response.yaml", GetParam(), stop, {shared});
-  // Measured: PID extension 2.71 -> 2.48, sum 4.66 -> 4.37; FOPID-P 2.66 ->
-  // 1.98, 3.60 -> 2.81 (the Table 1 PID's commands are rarely full). The
+  // Measured: PID extension 2.71 -> 2.53, sum 4.66 -> 4.41; FOPID-P 2.66 ->
+  // 2.05, 3.60 -> 2.89 (the Table 1 PID's commands are rarely full). The
   // luff waits: it is further from its set point 0.5 s and 1 s after the
   // step. Its integral does not wind while it waits (Pid::track), so its IAE
-  // changes little (PID 0.61 -> 0.55, FOPID-P 0.37 -> 0.39).
+  // changes little (PID 0.61 -> 0.53, FOPID-P 0.37 -> 0.38).
   EXPECT_LT(iae(ecu, "extension"), 0.95 * iae(valves, "extension"));
   for (double t : {1.5, 2.0})
     EXPECT_GT(worst_error(ecu, "luff", t, t), worst_error(valves, "luff", t, t)) << t;
