@@ -22,7 +22,7 @@ flow_sharing:
     luff: {priority: 5}
     extension: {priority: 3}
     fork: {priority: 4}
-# then re-tuned on top of them by:
+# Tuned fopid_p gains (telecosim tune; docs/tuning.md), starting as the pid gains, produced by:
 #   build/default/master/telecosim tune --tuning examples/tuning/fopid_from_pid.yaml examples/step_response.yaml examples/disturbance.yaml examples/variable_setpoint.yaml --output-dir results/tune/fopid_p --gains-out examples/gains/tuned.yaml --set ctrl.gains_file=examples/gains/tuned.yaml --algorithm fopid_p
 # objective (training, 6 trials): 41.9181 -> 40.3196 in 516 evaluations
 fopid_p:

@@ -192,9 +192,13 @@ int tune_command(const TuneArguments& args) {
                       fs::equivalent(*baseline, gains_file);
   const fs::path baseline_copy = out_dir / ("baseline_" + config.algorithm + ".yaml");
   std::ostringstream header;
-  header << (on_top ? "then re-tuned on top of them by:\n  "
-                    : "Tuned " + config.algorithm +
-                          " gains (telecosim tune; docs/tuning.md), produced by:\n  ")
+  // A FOPID-P started as the PID is a first tune of its section: its record
+  // starts anew and its report's baseline is that PID.
+  const bool from_pid = config.start_from_pid;
+  header << (on_top && !from_pid
+                 ? std::string("then re-tuned on top of them by:\n  ")
+                 : "Tuned " + config.algorithm + " gains (telecosim tune; docs/tuning.md), " +
+                       (from_pid ? "starting as the pid gains, " : "") + "produced by:\n  ")
          << args.command_line << "\n"
          << "objective (training, " << config.randomisation.trials
          << " trials): " << baseline_objective << " -> " << best.value << " in " << best.evaluations
@@ -206,7 +210,9 @@ int tune_command(const TuneArguments& args) {
     if (on_top) {
       fs::copy_file(gains_file, baseline_copy, fs::copy_options::overwrite_existing);
     }
-    if (fs::exists(gains_file)) text = merge_gains_sections(read_text(gains_file), text, on_top);
+    if (fs::exists(gains_file)) {
+      text = merge_gains_sections(read_text(gains_file), text, on_top && !from_pid);
+    }
     if (gains_file.has_parent_path()) fs::create_directories(gains_file.parent_path());
     std::ofstream(gains_file) << text;
     std::ofstream conv(out_dir / ("convergence_" + config.algorithm + ".csv"));
@@ -220,7 +226,8 @@ int tune_command(const TuneArguments& args) {
   (void)cluster.all_gather("");
   const auto results = cm::evaluate_variants(
       tuner,
-      {master::Variant{config.algorithm + "@baseline", config.algorithm,
+      {master::Variant{(from_pid ? "pid" : config.algorithm) + "@baseline",
+                       from_pid ? "pid" : config.algorithm,
                        on_top ? fs::absolute(baseline_copy) : fs::path()},
        master::Variant{config.algorithm + "@tuned", config.algorithm, fs::absolute(gains_file)}});
   if (cluster.root()) {

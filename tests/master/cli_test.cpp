@@ -488,6 +488,41 @@ TEST(Cli, ARetuneOnTopOfItsGainsFileKeepsTheFirstTunesRecord) {
   EXPECT_EQ(tune({"--tuning", tuning.string()}), first);
 }
 
+/// A FOPID-P tune that starts as the PID (start: pid) into the PID's gains
+/// file adds a record of its own and its report's baseline is that PID: the
+/// same IAE as the PID's tuned gains in the PID's own report.
+TEST(Cli, AFopidTuneFromThePidRecordsItAndComparesAgainstThePid) {
+  TempDir dir;
+  const auto config = test::lag_scenario("cli_tune_from_pid.yaml", "");
+  const auto tuning = dir.write("tuning.yaml", test::kTuning);
+  std::string from_pid = test::kTuning;
+  from_pid.replace(from_pid.find("algorithm: pid"), 14, "algorithm: fopid_p\n  start: pid");
+  from_pid.replace(from_pid.find("kp: {low: 0.1, high: 3.0}"), 25,
+                   "kp: {low: 0.1, high: 3.0}, kpred: {low: 0, high: 1, scale: linear}");
+  const auto fopid_tuning = dir.write("fopid_tuning.yaml", from_pid);
+  const auto gains = dir.path() / "gains.yaml";
+  const std::string pid = tuned_gains_text(dir, config, gains, {"--tuning", tuning.string()});
+  const auto pid_row = report_row(dir.path() / "out" / "report_pid.md", "cli_tune_from_pid");
+  const std::string both = tuned_gains_text(
+      dir, config, gains,
+      {"--tuning", fopid_tuning.string(), "--set", "ctrl.gains_file=" + gains.string()});
+  ASSERT_TRUE(both.starts_with(pid)) << both;
+  const std::string added = both.substr(pid.size());
+  EXPECT_TRUE(added.starts_with(
+      "# Tuned fopid_p gains (telecosim tune; docs/tuning.md), starting as the pid gains, "
+      "produced by:\n#   "))
+      << added;
+  const auto row = report_row(dir.path() / "out" / "report_fopid_p.md", "cli_tune_from_pid");
+  ASSERT_EQ(row.size(), 5u);
+  ASSERT_EQ(pid_row.size(), 5u);
+  EXPECT_EQ(row[2], pid_row[3]);  // pid@baseline: the PID's tuned gains
+  const std::string report = [&] {
+    std::ifstream in(dir.path() / "out" / "report_fopid_p.md");
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+  }();
+  EXPECT_THAT(report, HasSubstr("pid@baseline"));
+}
+
 TEST(Cli, ATuneWithFlowSharingWritesItIntoTheGainsFileAndARetuneKeepsIt) {
   TempDir dir;
   const auto config = test::lag_scenario("cli_tune_flow.yaml", "");
