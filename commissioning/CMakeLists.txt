@@ -9,6 +9,7 @@ find_package(Ceres CONFIG REQUIRED)
 add_library(telecosim_commissioning STATIC
   src/tuning_config.cpp
   src/optimiser.cpp
+  src/sampling.cpp
   src/tuning.cpp
   src/tuning_report.cpp
   src/machine_log.cpp

@@ -85,6 +85,10 @@ telecosim_add_test(tuning_test
   LINK_LIBRARIES telecosim::commissioning
   FMUS first_order_lag joint_controller reference)
 
+telecosim_add_test(sampling_test
+  SOURCES commissioning/sampling_test.cpp
+  LINK_LIBRARIES telecosim::commissioning)
+
 telecosim_add_test(ssp_test
   SOURCES master/ssp_test.cpp
   LINK_LIBRARIES telecosim::master

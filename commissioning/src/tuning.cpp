@@ -5,12 +5,12 @@
 #include <cmath>
 #include <cstdio>
 #include <numeric>
-#include <random>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
 #include "telecosim/commissioning/exact_number.hpp"
+#include "telecosim/commissioning/sampling.hpp"
 #include "telecosim/master/metrics.hpp"
 #include "telecosim/master/system.hpp"
 
@@ -262,30 +262,30 @@ Tuner::Tuner(const std::vector<std::filesystem::path>& files, TuningConfig confi
 
   // The draws: the same for every candidate (common random numbers).
   master::FmuLibrary fmus;
-  auto draw = [&](unsigned seed, int count) {
+  const Randomisation& rd = config_.randomisation;
+  auto draw = [&](Sampling sampling, unsigned seed, int count) {
+    const auto points =
+        unit_samples(sampling, seed, count, rd.draws.size() + rd.scales.size() + rd.shifts.size());
     std::vector<DrawOverrides> draws;
     for (int k = 0; k < count; ++k) {
-      std::seed_seq seq{seed, static_cast<unsigned>(k)};
-      std::mt19937_64 rng(seq);
-      auto uniform = [&](double low, double high) {
-        return std::uniform_real_distribution<double>(low, high)(rng);
-      };
+      auto u = points[static_cast<std::size_t>(k)].begin();
+      auto uniform = [&](double low, double high) { return on_range(*u++, low, high); };
       std::vector<std::string> common;
-      for (const Draw& d : config_.randomisation.draws) {
+      for (const Draw& d : rd.draws) {
         const double value = uniform(d.low, d.high);
         for (const std::string& v : d.variables) common.push_back(v + "=" + number(value));
       }
-      for (const auto& [name, spread] : config_.randomisation.scales) {
+      for (const auto& [name, spread] : rd.scales) {
         common.push_back(config_.plant + ".scale." + name + "=" +
                          number(uniform(1 - spread, 1 + spread)));
       }
       std::vector<double> shifts;
-      for (const Shift& s : config_.randomisation.shifts) shifts.push_back(uniform(s.low, s.high));
+      for (const Shift& s : rd.shifts) shifts.push_back(uniform(s.low, s.high));
       DrawOverrides per_scenario;
       for (const Config& c : scenarios) {
         std::vector<std::string> o = common;
         for (std::size_t i = 0; i < shifts.size(); ++i) {
-          const Shift& s = config_.randomisation.shifts[i];
+          const Shift& s = rd.shifts[i];
           for (const std::string& v : s.variables) {
             o.push_back(v + "=" + number(configured_value(c, v, fmus, s.origin) + shifts[i]));
           }
@@ -296,8 +296,10 @@ Tuner::Tuner(const std::vector<std::filesystem::path>& files, TuningConfig confi
     }
     return draws;
   };
-  training_ = draw(config_.randomisation.seed, config_.randomisation.trials);
-  testing_ = draw(config_.held_out_seed, config_.held_out_trials);
+  training_ = draw(rd.sampling, rd.seed, rd.trials);
+  // Held-out trials stay independent draws: an unbiased sample of what the
+  // machine may be, whatever the training's design.
+  testing_ = draw(Sampling::kIndependent, config_.held_out_seed, config_.held_out_trials);
 
   // The full-command follower (controller algorithm full_command): full
   // valve toward the set point, stopped there; driving again beyond the band.

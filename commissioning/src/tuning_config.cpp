@@ -207,10 +207,21 @@ TuningConfig load_tuning_config(const std::filesystem::path& path,
       {{c.plant + ".initial.extension", "ref.signal.extension.offset"}, -0.5, 0.5, {file, 0}}};
   rd.scales = {{"friction", 0.3}, {"backlash", 0.5}, {"stiffness", 0.2}, {"valve_flow", 0.1}};
   if (const YAML::Node n = get("randomisation")) {
-    r.keys(n, "randomisation",
-           {"trials", "seed", "draw", "shift", "scale", "risk", "risk_k", "cvar_alpha"});
+    r.keys(
+        n, "randomisation",
+        {"trials", "seed", "sampling", "draw", "shift", "scale", "risk", "risk_k", "cvar_alpha"});
     if (const YAML::Node v = n["trials"]) rd.trials = positive_int(r, v, "trials");
     if (const YAML::Node v = n["seed"]) rd.seed = static_cast<unsigned>(positive_int(r, v, "seed"));
+    if (const YAML::Node v = n["sampling"]) {
+      const std::string sampling = r.text(v, "sampling");
+      if (sampling == "independent") {
+        rd.sampling = Sampling::kIndependent;
+      } else if (sampling == "latin_hypercube") {
+        rd.sampling = Sampling::kLatinHypercube;
+      } else {
+        r.fail(v, "unknown sampling '" + sampling + "' (valid: independent, latin_hypercube)");
+      }
+    }
     if (const YAML::Node v = n["draw"]) {
       rd.draws.clear();
       if (!v.IsSequence()) r.fail(v, "'draw' must be a list");

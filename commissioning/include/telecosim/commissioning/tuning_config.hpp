@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "telecosim/commissioning/sampling.hpp"
 #include "telecosim/master/config.hpp"
 
 namespace telecosim::commissioning {
@@ -66,6 +67,9 @@ struct Draw {
 struct Randomisation {
   int trials = 4;  ///< K draws per candidate (the same K for every candidate)
   unsigned seed = 1;
+  /// How the training trials' draws are placed (the held-out ones are
+  /// always independent).
+  Sampling sampling = Sampling::kIndependent;
   std::vector<Draw> draws;    ///< default: plant.payload_mass_kg in [0, 1000]
   std::vector<Shift> shifts;  ///< default: luff and extension moved by +-0.05 rad / +-0.5 m
   /// Relative spread of the twin's scale.<name> factors: uniform in
