@@ -403,8 +403,7 @@ double Tuner::trial_objective(std::size_t k,
       j += w.iae * o.iae / normaliser + w.overshoot * o.overshoot_percent / 100 +
            w.settling_time * o.settling_time_s / T + w.total_variation * o.total_variation / T +
            w.saturated_fraction * o.saturated_fraction +
-           w.limit_cycle * std::max(0.0, o.limit_cycle_rms - config_.limit_cycle_allowance) /
-               config_.limit_cycle_threshold;
+           w.limit_cycle * o.limit_cycle_rms / config_.limit_cycle_threshold;
       if (w.bound_excess != 0 &&
           std::find(scored_axes_[s].begin(), scored_axes_[s].end(), a) != scored_axes_[s].end()) {
         j += w.bound_excess * std::max(0.0, o.iae / normaliser - config_.bound_ratio);

@@ -167,10 +167,9 @@ TuningConfig load_tuning_config(const std::filesystem::path& path,
     c.start_from_pid = start == "pid";
   }
   if (const YAML::Node o = get("objective")) {
-    r.keys(
-        o, "objective",
-        {"weights", "hold_window_s", "limit_cycle_threshold", "limit_cycle_allowance",
-         "error_floor", "bound_band", "bound_ratio", "sustain_s", "hold_on_s", "failure_penalty"});
+    r.keys(o, "objective",
+           {"weights", "hold_window_s", "limit_cycle_threshold", "error_floor", "bound_band",
+            "bound_ratio", "sustain_s", "hold_on_s", "failure_penalty"});
     if (const YAML::Node w = o["weights"]) {
       r.keys(w, "objective.weights",
              {"iae", "overshoot", "settling_time", "total_variation", "saturated_fraction",
@@ -198,12 +197,6 @@ TuningConfig load_tuning_config(const std::filesystem::path& path,
       if (const YAML::Node v = o[key]) {
         *target = r.number(v, key);
         if (*target <= 0) r.fail(v, std::string("'") + key + "' must be > 0");
-      }
-    }
-    if (const YAML::Node v = o["limit_cycle_allowance"]) {
-      c.limit_cycle_allowance = r.number(v, "limit_cycle_allowance");
-      if (!(c.limit_cycle_allowance >= 0 && c.limit_cycle_allowance < c.limit_cycle_threshold)) {
-        r.fail(v, "'limit_cycle_allowance' must be >= 0 and below limit_cycle_threshold");
       }
     }
   }

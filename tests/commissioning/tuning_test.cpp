@@ -146,40 +146,6 @@ TEST(Tune, TheBoundExcessTermPaysOnlyForTheAxisBeyondTheRatio) {
   EXPECT_NEAR(tuner.objective({1.3, 0.7}), expected, 1e-9 * expected);
 }
 
-/// The limit-cycle allowance is a hinge on RMS_hold: on a loop that tracks a
-/// sine through its hold, the term with allowance a is w (RMS - a) / threshold
-/// while a < RMS and nothing beyond, the rest of the objective unchanged.
-TEST(Tune, TheLimitCycleTermPaysOnlyForTheRmsBeyondItsAllowance) {
-  auto objective = [](const std::string& weight, const std::string& allowance) {
-    std::string tuning = kTuning;
-    replace(tuning, "limit_cycle: 0}", "limit_cycle: " + weight + "}");
-    replace(tuning, "error_floor: 1.0\n",
-            "error_floor: 1.0\n    limit_cycle_threshold: 0.5\n    limit_cycle_allowance: " +
-                allowance + "\n");
-    const fs::path file = lag_scenario("tune_lag_allowance.yaml", tuning);
-    std::ifstream in(file);
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    replace(text, "signal.luff.kind: step", "signal.luff.kind: sine, signal.luff.frequency_hz: 1");
-    in.close();
-    std::ofstream(file) << text;
-    Tuner tuner({file}, load_tuning_config(file), 1);
-    return tuner.objective({1.3});
-  };
-  const double without = objective("0", "0"), all = objective("2", "0");
-  const double rms = (all - without) * 0.5 / 2;
-  // A P loop with K_p 1.3 on a unit-gain lag tracks a 0.3 sine at
-  // |1.3 / (1.3 + 1 + j w tau)| = 0.38 of it at 1 Hz, and the 3 s window
-  // holds whole periods: RMS = 0.3 x 0.38 / sqrt(2).
-  EXPECT_NEAR(rms, 0.3 * 1.3 / std::hypot(2.3, 2 * M_PI * kTau) / std::sqrt(2.0), 0.005);
-  char half[32];
-  std::snprintf(half, sizeof half, "%.17g", rms / 2);
-  EXPECT_NEAR(objective("2", half), without + 2 * (rms - std::strtod(half, nullptr)) / 0.5,
-              1e-9 * all);
-  EXPECT_NEAR(objective("2", "0.49"), without + 2 * std::max(0.0, rms - 0.49) / 0.5, 1e-9 * all);
-  EXPECT_GT(rms, 0.05);
-  EXPECT_LT(rms, 0.49);  // so the last allowance covers it all
-}
-
 /// A gain free on some axes only: the others keep the baseline's value
 /// (Table 1's K_p = 1) and are scored all the same.
 TEST(Tune, AGainFreeOnSomeAxesLeavesTheOthersAtTheBaseline) {
@@ -327,9 +293,6 @@ TEST(TuningConfig, BadSectionsNameFileAndLine) {
   EXPECT_NE(error_of("tuning:\n  algorithm: lqr\n").find(where + "20: unknown algorithm 'lqr'"),
             std::string::npos);
   EXPECT_NE(error_of("tuning:\n  randomisation: {trials: 0}\n").find(where + "20:"),
-            std::string::npos);
-  EXPECT_NE(error_of("tuning:\n  objective: {limit_cycle_allowance: 2.0e-3}\n")
-                .find(where + "20: 'limit_cycle_allowance' must be >= 0 and below"),
             std::string::npos);
   EXPECT_NE(error_of("tuning:\n  randomisation: {sampling: sobol}\n")
                 .find(where + "20: unknown sampling 'sobol' (valid: independent, latin_hypercube)"),

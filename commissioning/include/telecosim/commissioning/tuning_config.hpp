@@ -28,8 +28,7 @@ struct GainBounds {
 /// Per-axis terms of the objective, each dimensionless (docs/tuning.md):
 /// IAE / max(IAE of the full-command follower, error_floor x duration),
 /// overshoot / 100 %, settling time / duration, command total variation per
-/// second, saturated fraction, limit-cycle amplitude beyond its allowance /
-/// its threshold; and
+/// second, saturated fraction, limit-cycle amplitude / its threshold; and
 /// per scenario, the IAE summed over its scored axes / the same sum of the
 /// full-command follower (Table 2's IAE: the metre axes weigh as they do there);
 /// per scored axis, how far its IAE / bound IAE exceeds bound_ratio (a hinge,
@@ -110,12 +109,9 @@ struct TuningConfig {
   ObjectiveWeights weights;
   double hold_window_s = 3;             ///< the final window in which a limit cycle is measured
   double limit_cycle_threshold = 1e-3;  ///< rad or m: RMS about the mean that counts as sustained
-  /// rad or m: the training's limit-cycle term pays only for RMS_hold above
-  /// it (a quantised encoder's dither, a sway far below a cycle); 0: all of it.
-  double limit_cycle_allowance = 0;
-  double error_floor = 1e-3;  ///< rad or m, normalises an axis that holds still
-  double bound_band = 5e-3;   ///< rad or m: the full-command follower drives again beyond it
-  double bound_ratio = 1.5;   ///< IAE / bound IAE above which bound_excess counts
+  double error_floor = 1e-3;            ///< rad or m, normalises an axis that holds still
+  double bound_band = 5e-3;  ///< rad or m: the full-command follower drives again beyond it
+  double bound_ratio = 1.5;  ///< IAE / bound IAE above which bound_excess counts
   /// Held-out runs hold on this long past their stop time before the
   /// limit-cycle window: a slow settling, or a swinging load's sway that
   /// dies out, is not a sustained cycle; a cycle that builds up slowly is.
