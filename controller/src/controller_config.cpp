@@ -100,15 +100,10 @@ std::pair<double, double> clamp_output_range(double output_min, double output_ma
   return {std::max(output_min, -u_max), std::min(output_max, u_max)};
 }
 
-void apply_gains_file(const std::filesystem::path& file, ControllerConfig& config) {
-  if (!std::filesystem::exists(file))
-    throw std::runtime_error(file.string() + ": no such gains file");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file.string());
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error(file.string() + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
+namespace {
+
+void apply_gains(const YAML::Node& root, const std::filesystem::path& file,
+                 ControllerConfig& config) {
   const GainsFile g(file);
   using Setter = std::function<void(const YAML::Node&)>;
   auto real = [&](double& target, const std::string& key) -> Setter {
@@ -234,6 +229,27 @@ void apply_gains_file(const std::filesystem::path& file, ControllerConfig& confi
              });
            }},
       });
+}
+
+YAML::Node parse(const std::filesystem::path& file, const auto& load) {
+  try {
+    return load();
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(file.string() + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+}
+
+}  // namespace
+
+void apply_gains_file(const std::filesystem::path& file, ControllerConfig& config) {
+  if (!std::filesystem::exists(file))
+    throw std::runtime_error(file.string() + ": no such gains file");
+  apply_gains(parse(file, [&] { return YAML::LoadFile(file.string()); }), file, config);
+}
+
+void apply_gains_text(const std::string& text, const std::filesystem::path& origin,
+                      ControllerConfig& config) {
+  apply_gains(parse(origin, [&] { return YAML::Load(text); }), origin, config);
 }
 
 }  // namespace telecosim::controller

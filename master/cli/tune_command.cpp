@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "telecosim/commissioning/tuning.hpp"
+#include "telecosim/controller/controller_config.hpp"
 #include "telecosim/master/cluster.hpp"
 #include "telecosim/master/yaml_reader.hpp"
 
@@ -47,6 +48,15 @@ std::string read_text(const fs::path& file) {
   return s.str();
 }
 
+/// Whether two `settings` or `flow_sharing` sections set the controller
+/// alike, however each is written (key order, number format, comments).
+bool same_meaning(const std::string& key, const std::string& a, const std::string& b) {
+  controller::ControllerConfig x, y;
+  controller::apply_gains_text(a, "the gains file's '" + key + "'", x);
+  controller::apply_gains_text(b, "the tune's '" + key + "'", y);
+  return key == "settings" ? x.settings == y.settings : x.flow == y.flow;
+}
+
 /// The gains file that the scenarios' controller loads, the tune's baseline.
 std::optional<fs::path> baseline_gains_file(const cm::Tuner& tuner) {
   for (const master::ComponentConfig& c : tuner.scenarios().front().components) {
@@ -68,8 +78,10 @@ std::string merge_gains_sections(const std::string& existing, const std::string&
         std::find_if(merged.begin(), merged.end(), [&](const auto& s) { return s.first == key; });
     if (it == merged.end()) {
       merged.emplace_back(key, text);
-    } else if ((key == "settings" || key == "flow_sharing") && it->second != text) {
-      throw std::runtime_error("the gains file already has different '" + key + "'");
+    } else if (key == "settings" || key == "flow_sharing") {
+      if (!same_meaning(key, it->second, text)) {
+        throw std::runtime_error("the gains file already has different '" + key + "'");
+      }
     } else {
       std::string comments;
       if (keep_comments) {

@@ -33,7 +33,10 @@ int tune_command(const TuneArguments& args);
 /// YAML text), keeping every other section with the comment lines above it.
 /// With `keep_comments`, a replaced section keeps its own comment lines too,
 /// and `update`'s follow them.
-/// @throws std::runtime_error if both hold a different `settings` section.
+/// A `settings` or `flow_sharing` section that both hold stays as `existing`
+/// writes it.
+/// @throws std::runtime_error if both hold one that sets the controller
+///   differently.
 [[nodiscard]] std::string merge_gains_sections(const std::string& existing,
                                                const std::string& update,
                                                bool keep_comments = false);

@@ -543,6 +543,28 @@ TEST(Cli, ATuneWithFlowSharingWritesItIntoTheGainsFileAndARetuneKeepsIt) {
   const std::string on_top = tune({"--set", "ctrl.gains_file=" + gains.string()});
   EXPECT_THAT(on_top, HasSubstr(section));
   EXPECT_EQ(on_top.find("flow_sharing:"), on_top.rfind("flow_sharing:"));
+  // A section written by hand, in another order and number format, that sets
+  // the controller alike stays as written.
+  const std::string by_hand =
+      "# the pump\nflow_sharing: {axes: {luff: {rated_flow_m3_s: 1.0e-3, priority: 3}}, "
+      "budget_m3_s: 4e-3}\n";
+  std::ofstream(gains) << "pid:\n  luff: {kp: 1}\n" << by_hand;
+  const std::string kept = tune({"--set", "ctrl.gains_file=" + gains.string()});
+  EXPECT_THAT(kept, HasSubstr(by_hand));
+  EXPECT_EQ(kept.find("flow_sharing"), kept.rfind("flow_sharing"));
+  // Into a file whose sharing differs: refused, the file left as it was.
+  const auto other = dir.path() / "other.yaml";
+  const std::string different = "flow_sharing: {budget_m3_s: 5e-3}\n";
+  std::ofstream(other) << different;
+  const Result refused =
+      telecosim({"tune", config.string(), "--tuning", tuning.string(), "--jobs", "1",
+                 "--output-dir", (dir.path() / "out").string(), "--gains-out", other.string(),
+                 "--set", "ctrl.gains_file=" + gains.string()},
+                dir);
+  EXPECT_NE(refused.exit_code, 0);
+  EXPECT_THAT(refused.output, HasSubstr("the gains file already has different 'flow_sharing'"));
+  std::ifstream in(other);
+  EXPECT_EQ(std::string((std::istreambuf_iterator<char>(in)), {}), different);
   // Without sharing the file says nothing of it.
   std::filesystem::remove(gains);
   EXPECT_THAT(tune({}), Not(HasSubstr("flow_sharing")));

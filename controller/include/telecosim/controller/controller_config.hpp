@@ -72,4 +72,8 @@ struct ControllerConfig {
 ///   malformed file.
 void apply_gains_file(const std::filesystem::path& file, ControllerConfig& config);
 
+/// The same from gains YAML text; errors name `origin` as the file.
+void apply_gains_text(const std::string& text, const std::filesystem::path& origin,
+                      ControllerConfig& config);
+
 }  // namespace telecosim::controller

@@ -24,6 +24,8 @@ struct FlowSharing {
   double budget_m3_s = 0;  ///< 0 = off
   std::vector<double> rated_flow_m3_s;
   std::vector<int> priority;
+
+  bool operator==(const FlowSharing&) const = default;
 };
 
 /// Scales `commands` in place so that Σ|u_i|·rated_flow_i <= budget, rank by

@@ -31,6 +31,8 @@ struct FractionalSettings {
   /// N: samples of history of the convolution methods (weights w_0..w_N).
   std::size_t memory_length = 1000;
   OustaloupBand oustaloup;
+
+  bool operator==(const FractionalSettings&) const = default;
 };
 
 /// y = D^q x (q > 0), I^-q x (q < 0) or x (q = 0).

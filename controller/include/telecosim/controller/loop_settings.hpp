@@ -49,6 +49,8 @@ struct LoopSettings {
 
   /// @return "" if valid, else every problem, naming the setting and value.
   [[nodiscard]] std::string validate() const;
+
+  bool operator==(const LoopSettings&) const = default;
 };
 
 }  // namespace telecosim::controller

@@ -16,6 +16,8 @@ struct OustaloupBand {
   double high_rad_s = 0;
   /// N: the filter has 2N + 1 first-order sections.
   int order = 8;
+
+  bool operator==(const OustaloupBand&) const = default;
 };
 
 /// s^q ~= omega_h^q * prod_{k=-N}^{N} (s + omega'_k) / (s + omega_k), with
