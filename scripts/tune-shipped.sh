@@ -7,7 +7,8 @@
 #   3. on top, with the controller's flow sharing (examples/gains/flow_sharing.yaml,
 #      appended to the gains file), its slew, luff and extension
 #      (examples/tuning/flow_sharing.yaml);
-#   4. the FOPID-P, starting as that PID (examples/tuning/fopid_from_pid.yaml);
+#   4. on top, its basket with K_i free down to 0.001 (examples/tuning/basket_low_ki.yaml);
+#   5. the FOPID-P, starting as that PID (examples/tuning/fopid_from_pid.yaml);
 # then compares Table 1 and the tuned gains of both on the held-out trials.
 # Run it again whenever the twin changes. Reports and the convergence
 # history go to results/tune/.
@@ -29,6 +30,8 @@ tune examples/tuning/shipped.yaml results/tune --algorithm pid
 tune examples/tuning/long_hold.yaml results/tune/long_hold --set ctrl.gains_file=$gains --algorithm pid
 sed -n '/^flow_sharing:/,$p' examples/gains/flow_sharing.yaml >> $gains
 tune examples/tuning/flow_sharing.yaml results/tune/flow_sharing --set ctrl.gains_file=$gains \
+  --algorithm pid
+tune examples/tuning/basket_low_ki.yaml results/tune/basket --set ctrl.gains_file=$gains \
   --algorithm pid
 pid=$((SECONDS - start))
 tune examples/tuning/fopid_from_pid.yaml results/tune/fopid_p --set ctrl.gains_file=$gains \
