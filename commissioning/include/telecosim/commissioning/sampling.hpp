@@ -1,8 +1,8 @@
 #pragma once
 /// @file
 /// Points of the unit hypercube for the tuner's randomised trials
-/// (docs/tuning.md, "Randomisation"): each trial's payload, scale factors and
-/// shifts are its point mapped onto their ranges.
+/// (docs/tuning.md, "Robustness: randomised trials"): each trial's payload,
+/// scale factors and shifts are its point mapped onto their ranges.
 
 #include <cstddef>
 #include <vector>
