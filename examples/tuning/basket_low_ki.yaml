@@ -2,9 +2,9 @@
 # "A fourth stage: the basket's integral"): on top of the third, the basket's
 # gains again, with K_i free down to 0.001 instead of the default 0.1 (the
 # second stage left it at that bound). A basket hunts in its stiction under
-# integral action; 30 s after the step, gains that differ from the third
-# stage's by 1-4 % at most on other axes already moved the worst held-out
-# basket from 0.76 to 1.0-1.3 mrad RMS.
+# integral action; 30 s after the step, a FOPID-P equal to the third stage's
+# PID but for the slew's K_i (-1 %) and the luff's K_d (-4 %) already moved
+# the worst held-out basket from 0.76 to 1.0 mrad RMS.
 tuning:
   free:
     kp: {low: 0.05, high: 100, axes: [basket]}
