@@ -213,14 +213,9 @@ TuningConfig load_tuning_config(const std::filesystem::path& path,
     if (const YAML::Node v = n["trials"]) rd.trials = positive_int(r, v, "trials");
     if (const YAML::Node v = n["seed"]) rd.seed = static_cast<unsigned>(positive_int(r, v, "seed"));
     if (const YAML::Node v = n["sampling"]) {
-      const std::string sampling = r.text(v, "sampling");
-      if (sampling == "independent") {
-        rd.sampling = Sampling::kIndependent;
-      } else if (sampling == "latin_hypercube") {
-        rd.sampling = Sampling::kLatinHypercube;
-      } else {
-        r.fail(v, "unknown sampling '" + sampling + "' (valid: independent, latin_hypercube)");
-      }
+      rd.sampling = r.choice<Sampling>(v, "sampling",
+                                       {{"independent", Sampling::kIndependent},
+                                        {"latin_hypercube", Sampling::kLatinHypercube}});
     }
     if (const YAML::Node v = n["draw"]) {
       rd.draws.clear();
@@ -242,16 +237,10 @@ TuningConfig load_tuning_config(const std::filesystem::path& path,
       }
     }
     if (const YAML::Node v = n["risk"]) {
-      const std::string risk = r.text(v, "risk");
-      if (risk == "mean") {
-        rd.risk = Risk::kMean;
-      } else if (risk == "mean_std") {
-        rd.risk = Risk::kMeanPlusStd;
-      } else if (risk == "cvar") {
-        rd.risk = Risk::kCvar;
-      } else {
-        r.fail(v, "unknown risk measure '" + risk + "' (valid: mean, mean_std, cvar)");
-      }
+      rd.risk = r.choice<Risk>(
+          v, "risk",
+          {{"mean", Risk::kMean}, {"mean_std", Risk::kMeanPlusStd}, {"cvar", Risk::kCvar}},
+          "risk measure");
     }
     if (const YAML::Node v = n["risk_k"]) rd.risk_k = r.number(v, "risk_k");
     if (const YAML::Node v = n["cvar_alpha"]) {

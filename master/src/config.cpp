@@ -73,14 +73,9 @@ Config read_config(const fs::path& file) {
   if (c.stop_time <= c.start_time)
     r.fail(sim["stop_time_s"], "stop_time_s must be after start_time_s");
   if (const YAML::Node a = sim["algorithm"]) {
-    const std::string name = r.text(a, "algorithm");
-    if (name == "gauss_seidel") {
-      c.algorithm = Algorithm::kGaussSeidel;
-    } else if (name == "jacobi") {
-      c.algorithm = Algorithm::kJacobi;
-    } else {
-      r.fail(a, "unknown algorithm '" + name + "' (valid: gauss_seidel, jacobi)");
-    }
+    c.algorithm = r.choice<Algorithm>(
+        a, "algorithm",
+        {{"gauss_seidel", Algorithm::kGaussSeidel}, {"jacobi", Algorithm::kJacobi}});
   }
   if (const YAML::Node o = sim["order"]) {
     if (!o.IsSequence()) r.fail(o, "'order' must be a list of component names");

@@ -294,6 +294,9 @@ TEST(TuningConfig, BadSectionsNameFileAndLine) {
             std::string::npos);
   EXPECT_NE(error_of("tuning:\n  randomisation: {trials: 0}\n").find(where + "20:"),
             std::string::npos);
+  EXPECT_NE(error_of("tuning:\n  randomisation: {risk: worst}\n")
+                .find(where + "20: unknown risk measure 'worst' (valid: mean, mean_std, cvar)"),
+            std::string::npos);
   EXPECT_NE(error_of("tuning:\n  randomisation: {sampling: sobol}\n")
                 .find(where + "20: unknown sampling 'sobol' (valid: independent, latin_hypercube)"),
             std::string::npos);

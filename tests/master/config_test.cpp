@@ -132,6 +132,9 @@ TEST(Config, ValuesOutOfRangeAndOddYamlNameTheFileAndLine) {
               HasSubstr("c.yaml:5: decimation must be a whole number from 1 to 1e9"));
   EXPECT_THAT(error_of(header() + "components:\n  ? [a, b]\n  : {fmu: " + test::lag() + "}\n"),
               HasSubstr("c.yaml:3: YAML: bad conversion"));
+  EXPECT_THAT(
+      error_of("simulation: {stop_time_s: 1, step_size_s: 0.1, algorithm: rk4}\n" + kOneLag),
+      HasSubstr("c.yaml:1: unknown algorithm 'rk4' (valid: gauss_seidel, jacobi)"));
   EXPECT_THAT(error_of(""), HasSubstr("c.yaml:1: empty document: the config must be a mapping"));
   EXPECT_THAT(error_of("# nothing but a comment\n"), HasSubstr("empty document"));
 }

@@ -9,8 +9,11 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <initializer_list>
 #include <set>
 #include <string>
+#include <string_view>
+#include <utility>
 
 #include "telecosim/master/config.hpp"
 
@@ -43,6 +46,22 @@ class Reader {
   [[nodiscard]] std::string text(const YAML::Node& node, const std::string& what) const {
     if (!node.IsScalar()) fail(node, "'" + what + "' must be a scalar");
     return expand(node, node.as<std::string>());
+  }
+
+  /// The value of `options` that the scalar names; otherwise an error
+  /// "unknown <noun> '<name>' (valid: ...)" (noun: `what` if empty).
+  template <class Value>
+  [[nodiscard]] Value choice(const YAML::Node& node, const std::string& what,
+                             std::initializer_list<std::pair<std::string_view, Value>> options,
+                             const std::string& noun = "") const {
+    const std::string name = text(node, what);
+    std::string valid;
+    for (const auto& [option, value] : options) {
+      if (option == name) return value;
+      valid += (valid.empty() ? "" : ", ") + std::string(option);
+    }
+    fail(node,
+         "unknown " + (noun.empty() ? what : noun) + " '" + name + "' (valid: " + valid + ")");
   }
 
   [[nodiscard]] double number(const YAML::Node& node, const std::string& what) const {
