@@ -228,7 +228,8 @@ Tuner::Tuner(const std::vector<std::filesystem::path>& files, TuningConfig confi
   }
   if (config_.start_from_pid) {
     // The FOPID-P with lambda = mu = 1 and K_pred = 0 is the PID of the same
-    // K_p, K_i, K_d and u_max: every axis starts as the controller's PID.
+    // K_p, K_i, K_d, u_max and dead band: every axis starts as the
+    // controller's PID.
     for (auto& [name, value] : controller_settings_) {
       if (!name.starts_with("fopid.")) continue;
       const std::size_t dot = name.find('.', 6);
@@ -461,8 +462,9 @@ std::string Tuner::gains_yaml(const std::vector<double>& gains, const std::strin
   for (std::string line; std::getline(lines, line);) out << "# " << line << "\n";
   const std::vector<std::string> names =
       config_.algorithm == "pid"
-          ? std::vector<std::string>{"kp", "ki", "kd", "u_max"}
-          : std::vector<std::string>{"kp", "ki", "kd", "lambda", "mu", "kpred", "u_max"};
+          ? std::vector<std::string>{"kp", "ki", "kd", "u_max", "integral_dead_band"}
+          : std::vector<std::string>{"kp", "ki",    "kd",    "lambda",
+                                     "mu", "kpred", "u_max", "integral_dead_band"};
   out << config_.algorithm << ":\n";
   for (const char* axis : {"slew", "luff", "extension", "fork", "basket", "crane", "winch"}) {
     out << "  " << axis << ": {";
@@ -471,7 +473,9 @@ std::string Tuner::gains_yaml(const std::vector<double>& gains, const std::strin
       const auto t = tuned.find(v);
       const double value = t != tuned.end() ? t->second : std::stod(controller_settings_.at(v));
       // An unclamped axis (u_max = 1, the valve's range) says nothing.
+      // Nor one without a dead band.
       if (names[g] == "u_max" && t == tuned.end() && value == 1) continue;
+      if (names[g] == "integral_dead_band" && t == tuned.end() && value == 0) continue;
       out << (g ? ", " : "") << names[g] << ": " << exact_number(value);
     }
     out << "}\n";

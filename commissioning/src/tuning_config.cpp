@@ -12,8 +12,9 @@ namespace {
 using master::ConfigError;
 using master::Reader;
 
-const std::set<std::string> kPidGains{"kp", "ki", "kd", "u_max"};
-const std::set<std::string> kFopidGains{"kp", "ki", "kd", "lambda", "mu", "kpred", "u_max"};
+const std::set<std::string> kPidGains{"kp", "ki", "kd", "u_max", "integral_dead_band"};
+const std::set<std::string> kFopidGains{"kp", "ki",    "kd",    "lambda",
+                                        "mu", "kpred", "u_max", "integral_dead_band"};
 const std::set<std::string> kAxisNames{"slew",   "luff",  "extension", "fork",
                                        "basket", "crane", "winch"};
 

@@ -34,7 +34,8 @@ constexpr fmi2ValueReference kRef = 0, kQ = 10, kCmd = 20, kError = 30, kP = 40,
                              kPred = 70, kPidKp = 100, kPidKi = 110, kPidKd = 120, kFopidKp = 130,
                              kFopidKi = 140, kFopidKd = 150, kFopidLambda = 160, kFopidMu = 170,
                              kFopidKpred = 180, kPidUmax = 190, kOutputMin = 200, kOutputMax = 210,
-                             kSlewRate = 220, kTolerance = 230, kFopidUmax = 240, kRatedFlow = 250;
+                             kSlewRate = 220, kTolerance = 230, kFopidUmax = 240, kRatedFlow = 250,
+                             kPidDeadBand = 260, kFopidDeadBand = 270;
 // Real scalars.
 enum : fmi2ValueReference {
   kSamplePeriod = 300,
@@ -169,9 +170,11 @@ class JointController final : public Slave {
     s.fractional.memory_length = static_cast<std::size_t>(integer(kMemoryLength));
     s.fractional.oustaloup = {real(kOustaloupLow), real(kOustaloupHigh), integer(kOustaloupOrder)};
     for (std::size_t a = 0; a < kAxisCount; ++a) {
-      c.pid[a] = {real(at(kPidKp, a)), real(at(kPidKi, a)), real(at(kPidKd, a))};
-      c.fopid[a] = {real(at(kFopidKp, a)),     real(at(kFopidKi, a)), real(at(kFopidKd, a)),
-                    real(at(kFopidLambda, a)), real(at(kFopidMu, a)), real(at(kFopidKpred, a))};
+      c.pid[a] = {real(at(kPidKp, a)), real(at(kPidKi, a)), real(at(kPidKd, a)),
+                  real(at(kPidDeadBand, a))};
+      c.fopid[a] = {real(at(kFopidKp, a)),      real(at(kFopidKi, a)), real(at(kFopidKd, a)),
+                    real(at(kFopidLambda, a)),  real(at(kFopidMu, a)), real(at(kFopidKpred, a)),
+                    real(at(kFopidDeadBand, a))};
       c.pid_u_max[a] = real(at(kPidUmax, a));
       c.fopid_u_max[a] = real(at(kFopidUmax, a));
       c.flow.rated_flow_m3_s[a] = real(at(kRatedFlow, a));
@@ -205,6 +208,8 @@ class JointController final : public Slave {
       real(at(kFopidLambda, a)) = c.fopid[a].lambda;
       real(at(kFopidMu, a)) = c.fopid[a].mu;
       real(at(kFopidKpred, a)) = c.fopid[a].kpred;
+      real(at(kPidDeadBand, a)) = c.pid[a].integral_dead_band;
+      real(at(kFopidDeadBand, a)) = c.fopid[a].integral_dead_band;
       real(at(kPidUmax, a)) = c.pid_u_max[a];
       real(at(kFopidUmax, a)) = c.fopid_u_max[a];
       real(at(kRatedFlow, a)) = c.flow.rated_flow_m3_s[a];
@@ -303,10 +308,12 @@ class JointController final : public Slave {
     std::size_t a = 0;
     for (ctl::AxisLaw& law : follower_->mutable_laws()) {
       if (auto* pid = std::get_if<ctl::Pid>(&law)) {
-        pid->set_gains({real(at(kPidKp, a)), real(at(kPidKi, a)), real(at(kPidKd, a))});
+        pid->set_gains({real(at(kPidKp, a)), real(at(kPidKi, a)), real(at(kPidKd, a)),
+                        pid->gains().integral_dead_band});
       } else if (auto* f = std::get_if<ctl::FopidP>(&law)) {
         f->set_gains({real(at(kFopidKp, a)), real(at(kFopidKi, a)), real(at(kFopidKd, a)),
-                      f->gains().lambda, f->gains().mu, real(at(kFopidKpred, a))});
+                      f->gains().lambda, f->gains().mu, real(at(kFopidKpred, a)),
+                      f->gains().integral_dead_band});
       }
       ++a;
     }
@@ -383,6 +390,14 @@ std::vector<Variable> variables() {
                                "FOPID-P integral order (any > 0)"));
     v.push_back(real_parameter("fopid.mu." + n, at(kFopidMu, a), fopid.mu, "1",
                                "FOPID-P derivative order (any > 0)"));
+    Variable pid_band = real_parameter("pid.integral_dead_band." + n, at(kPidDeadBand, a), 0.0, u,
+                                       "PID integrator dead zone delta (0 = off)");
+    pid_band.min = 0;
+    v.push_back(pid_band);
+    Variable fopid_band = real_parameter("fopid.integral_dead_band." + n, at(kFopidDeadBand, a),
+                                         0.0, u, "FOPID-P integral-path dead zone delta (0 = off)");
+    fopid_band.min = 0;
+    v.push_back(fopid_band);
     v.push_back(real_parameter("pid.u_max." + n, at(kPidUmax, a), 1.0, "1",
                                "PID command clamp u_max (narrows output_min/max), eq. 9"));
     v.push_back(real_parameter("fopid.u_max." + n, at(kFopidUmax, a), 1.0, "1",

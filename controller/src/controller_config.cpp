@@ -125,6 +125,13 @@ void apply_gains(const YAML::Node& root, const std::filesystem::path& file,
       target = u;
     };
   };
+  auto band = [&](double& target) -> Setter {
+    return [&g, &target](const YAML::Node& n) {
+      const double d = g.as<double>(n, "integral_dead_band");
+      if (!(d >= 0) || !std::isfinite(d)) g.fail(n, "'integral_dead_band' must be >= 0 and finite");
+      target = d;
+    };
+  };
   LoopSettings& s = config.settings;
   g.apply(
       root, "the gains file",
@@ -174,10 +181,12 @@ void apply_gains(const YAML::Node& root, const std::filesystem::path& file,
            [&](const YAML::Node& n) {
              g.per_axis(n, "pid", [&](std::size_t a) {
                PidGains& p = config.pid[a];
-               return std::map<std::string, Setter>{{"kp", real(p.kp, "kp")},
-                                                    {"ki", real(p.ki, "ki")},
-                                                    {"kd", real(p.kd, "kd")},
-                                                    {"u_max", clamp(config.pid_u_max[a])}};
+               return std::map<std::string, Setter>{
+                   {"kp", real(p.kp, "kp")},
+                   {"ki", real(p.ki, "ki")},
+                   {"kd", real(p.kd, "kd")},
+                   {"integral_dead_band", band(p.integral_dead_band)},
+                   {"u_max", clamp(config.pid_u_max[a])}};
              });
            }},
           {"flow_sharing",
@@ -219,13 +228,15 @@ void apply_gains(const YAML::Node& root, const std::filesystem::path& file,
            [&](const YAML::Node& n) {
              g.per_axis(n, "fopid_p", [&](std::size_t a) {
                FopidGains& f = config.fopid[a];
-               return std::map<std::string, Setter>{{"kp", real(f.kp, "kp")},
-                                                    {"ki", real(f.ki, "ki")},
-                                                    {"kd", real(f.kd, "kd")},
-                                                    {"lambda", real(f.lambda, "lambda")},
-                                                    {"mu", real(f.mu, "mu")},
-                                                    {"kpred", real(f.kpred, "kpred")},
-                                                    {"u_max", clamp(config.fopid_u_max[a])}};
+               return std::map<std::string, Setter>{
+                   {"kp", real(f.kp, "kp")},
+                   {"ki", real(f.ki, "ki")},
+                   {"kd", real(f.kd, "kd")},
+                   {"lambda", real(f.lambda, "lambda")},
+                   {"mu", real(f.mu, "mu")},
+                   {"kpred", real(f.kpred, "kpred")},
+                   {"integral_dead_band", band(f.integral_dead_band)},
+                   {"u_max", clamp(config.fopid_u_max[a])}};
              });
            }},
       });

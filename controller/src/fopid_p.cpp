@@ -35,6 +35,12 @@ std::string FopidGains::validate() const {
                   kpred);
     return buffer;
   }
+  if (!(integral_dead_band >= 0) || !std::isfinite(integral_dead_band)) {
+    std::snprintf(buffer, sizeof buffer,
+                  "FOPID-P integral_dead_band must be finite and >= 0 (got %g)",
+                  integral_dead_band);
+    return buffer;
+  }
   if (!(lambda > 0) || !(mu > 0) || lambda > 8 || mu > 8) {
     std::snprintf(buffer, sizeof buffer, "FOPID-P orders must be in (0, 8] (lambda=%g mu=%g)",
                   lambda, mu);
@@ -81,7 +87,7 @@ double FopidP::update(double error, double measurement) {
   // The integral starts now: its residual has an empty (zero) past.
   if (first) integral_residual_.reset(0.0);
   const double last_integrator_before = first ? 0.0 : integrator_state_.back();
-  double x = integral_residual_.update(error);
+  double x = integral_residual_.update(dead_zone(error, gains_.integral_dead_band));
   for (std::size_t i = 0; i < integrator_state_.size(); ++i) {
     if (first) {
       integrator_state_[i] = 0;  // the integral from t_0 to t_0

@@ -15,6 +15,11 @@ std::string PidGains::validate() const {
                   kp, ki, kd);
     return buffer;
   }
+  if (!(integral_dead_band >= 0) || !std::isfinite(integral_dead_band)) {
+    std::snprintf(buffer, sizeof buffer, "PID integral_dead_band must be finite and >= 0 (got %g)",
+                  integral_dead_band);
+    return buffer;
+  }
   return {};
 }
 
@@ -44,7 +49,9 @@ double Pid::update(double error, double measurement) {
   const double integral_before = integral_;
   integration_step_ = 0;
   if (started_) {
-    integration_step_ = gains_.ki * 0.5 * h * (error + previous_error_);
+    const double delta = gains_.integral_dead_band;
+    integration_step_ =
+        gains_.ki * 0.5 * h * (dead_zone(error, delta) + dead_zone(previous_error_, delta));
     integral_ += integration_step_;  // (6)
   } else {
     // First sample: the integral from t_0 to t_0 is 0 and e_{-1} = e_0.

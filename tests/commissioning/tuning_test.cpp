@@ -206,7 +206,9 @@ TEST(Tune, AFopidTuneStartedFromThePidScoresAsThePid) {
   {
     std::ifstream in(file);
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    replace(text, "pid.ki.luff: 0", "pid.kp.luff: 1.7, pid.ki.luff: 0");
+    // A dead zone on an axis not tuned: the FOPID-P takes it from the PID.
+    replace(text, "pid.ki.luff: 0",
+            "pid.kp.luff: 1.7, pid.integral_dead_band.slew: 0.002, pid.ki.luff: 0");
     std::ofstream(file) << text;
   }
   Tuner tuner({file}, load_tuning_config(file), 1);
@@ -216,9 +218,14 @@ TEST(Tune, AFopidTuneStartedFromThePidScoresAsThePid) {
   EXPECT_EQ(tuner.baseline(), (std::vector<double>{0, 0, 1.7, 0, 1, 1}));
   EXPECT_NEAR(tuner.objective(tuner.baseline()), objective_by_hand(1.7),
               1e-9 * objective_by_hand(1.7));
-  // The axes not tuned are the PID too (its Table 1 defaults).
+  // The axes not tuned are the PID too (its Table 1 defaults and dead zone),
+  // and an axis without one says nothing of it.
   const std::string yaml = tuner.gains_yaml(tuner.baseline(), "test");
-  EXPECT_NE(yaml.find("slew: {kp: 1, ki: 3, kd: 0.0737, lambda: 1, mu: 1, kpred: 0}"),
+  EXPECT_NE(yaml.find("slew: {kp: 1, ki: 3, kd: 0.0737, lambda: 1, mu: 1, kpred: 0, "
+                      "integral_dead_band: 0.002}"),
+            std::string::npos)
+      << yaml;
+  EXPECT_NE(yaml.find("fork: {kp: 1, ki: 3, kd: 0.0737, lambda: 1, mu: 1, kpred: 0}"),
             std::string::npos)
       << yaml;
 }

@@ -61,6 +61,23 @@ fopid_p:
   std::filesystem::remove(file);
 }
 
+TEST(GainsFile, IntegralDeadBandsPerAlgorithmAndAxis) {
+  const auto file = write("band.yaml", R"(pid:
+  basket: {integral_dead_band: 0.002}
+fopid_p:
+  default: {integral_dead_band: 0.001}
+  fork: {integral_dead_band: 0}
+)");
+  ControllerConfig c;
+  apply_gains_file(file, c);
+  EXPECT_EQ(c.pid[4].integral_dead_band, 0.002);
+  EXPECT_EQ(c.pid[0].integral_dead_band, 0.0);  // untouched: off
+  EXPECT_EQ(c.pid[4].kp, 1.0);
+  EXPECT_EQ(c.fopid[0].integral_dead_band, 0.001);
+  EXPECT_EQ(c.fopid[3].integral_dead_band, 0.0);
+  std::filesystem::remove(file);
+}
+
 TEST(GainsFile, FlowSharingSetsTheBudgetAndPerAxisRanksAndFlows) {
   const auto file = write("flow.yaml", R"(flow_sharing:
   budget_m3_s: 3.5e-3
@@ -104,7 +121,10 @@ TEST(GainsFile, ErrorsNameTheLineAndTheValidKeys) {
   EXPECT_THAT(error_of("algorithm: lqr\n"),
               HasSubstr("bad.yaml:1: unknown algorithm 'lqr' (valid: pid, fopid_p, full_command)"));
   EXPECT_THAT(error_of("pid:\n  default: {kp: 1, kq: 2}\n"),
-              HasSubstr(":2: unknown key 'kq' in pid.default (valid: kd, ki, kp, u_max)"));
+              HasSubstr(":2: unknown key 'kq' in pid.default (valid: integral_dead_band, kd, "
+                        "ki, kp, u_max)"));
+  EXPECT_THAT(error_of("fopid_p:\n  basket: {integral_dead_band: -0.001}\n"),
+              HasSubstr("bad.yaml:2: 'integral_dead_band' must be >= 0 and finite"));
   EXPECT_THAT(error_of("pid:\n  boom: {kp: 1}\n"), HasSubstr(":2: unknown axis 'boom'"));
   EXPECT_THAT(error_of("settings:\n  memory_length: 0\n"), HasSubstr("memory_length must be >= 1"));
   EXPECT_THAT(error_of("fopid_p:\n  default: {kp: fast}\n"), HasSubstr("'kp' has the wrong type"));

@@ -172,6 +172,31 @@ TEST(JointControllerFmu, TheActiveAlgorithmsCommandClampNarrowsTheOutputRange) {
   EXPECT_THAT(initialisation_error(c), HasSubstr("axis luff: u_max must be > 0 and finite (got 0"));
 }
 
+TEST(JointControllerFmu, TheIntegralDeadBandComesFromTheGainsFileAndHoldsTheIntegral) {
+  const auto file = std::filesystem::temp_directory_path() / "telecosim-gains-band.yaml";
+  std::ofstream(file) << "pid:\n  basket: {kp: 1, ki: 2, kd: 0, integral_dead_band: 0.02}\n";
+  auto integral_after = [&](double error_rad) {
+    Instance c(controller_fmu(), "c");
+    set_string(c, "gains_file", file.string());
+    set_string(c, "algorithm", "pid");
+    initialise(c);
+    EXPECT_EQ(c.get_real("pid.integral_dead_band.basket"), 0.02);  // shown as in effect
+    EXPECT_EQ(c.get_real("pid.integral_dead_band.slew"), 0.0);
+    c.set_real("ref.basket", error_rad);
+    for (int n = 0; n < 11; ++n) EXPECT_EQ(c.do_step(n * 0.01, 0.01), fmi2OK);
+    return c.get_real("i.basket");
+  };
+  EXPECT_EQ(integral_after(0.015), 0.0);  // inside the band
+  // Outside: K_i (e - delta) over the 10 samples after the first.
+  EXPECT_NEAR(integral_after(0.05), 2 * (0.05 - 0.02) * 0.1, 1e-12);
+  std::filesystem::remove(file);
+
+  Instance c(controller_fmu(), "c");
+  c.set_real("fopid.integral_dead_band.fork", -1.0);  // below its min: clamped, warned
+  initialise(c);
+  EXPECT_EQ(c.get_real("fopid.integral_dead_band.fork"), 0.0);
+}
+
 TEST(JointControllerFmu, FlowSharingServesTheFirstRankAndLeavesTheBoundAlone) {
   auto commands = [](const std::string& algorithm, int slew_priority) {
     Instance c(controller_fmu(), "c");

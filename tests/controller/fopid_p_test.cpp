@@ -10,24 +10,34 @@ namespace telecosim::controller {
 namespace {
 
 TEST(FopidP, IntegerOrdersWithoutPredictionReproduceThePid) {
-  for (AntiWindup strategy :
-       {AntiWindup::kBackCalculation, AntiWindup::kConditionalIntegration, AntiWindup::kNone}) {
-    LoopSettings s;
-    s.anti_windup = strategy;
-    s.output_min = -0.5;
-    s.output_max = 0.5;
-    Pid pid({.kp = 1.3, .ki = 2.1, .kd = 0.2}, s);
-    FopidP fopid({.kp = 1.3, .ki = 2.1, .kd = 0.2, .lambda = 1, .mu = 1, .kpred = 0}, s);
-    std::mt19937 rng(3);
-    std::normal_distribution<double> e(0, 0.4);
-    for (int n = 0; n < 3000; ++n) {
-      const double x = e(rng);
-      ASSERT_NEAR(fopid.update(x), pid.update(x), 1e-12) << n << " " << to_string(strategy);
-      // A downstream cut on every third sample: the same freeze.
-      const double cut = n % 3 == 0 ? 0.3 : 1.0;
-      pid.track(cut * pid.terms().output);
-      fopid.track(cut * fopid.terms().output);
-      ASSERT_NEAR(fopid.terms().integral, pid.terms().integral, 1e-12) << n;
+  // With and without the integrator's dead zone (delta 0.2 of e's 0.4 spread).
+  for (const double delta : {0.0, 0.2}) {
+    for (AntiWindup strategy :
+         {AntiWindup::kBackCalculation, AntiWindup::kConditionalIntegration, AntiWindup::kNone}) {
+      LoopSettings s;
+      s.anti_windup = strategy;
+      s.output_min = -0.5;
+      s.output_max = 0.5;
+      Pid pid({.kp = 1.3, .ki = 2.1, .kd = 0.2, .integral_dead_band = delta}, s);
+      FopidP fopid({.kp = 1.3,
+                    .ki = 2.1,
+                    .kd = 0.2,
+                    .lambda = 1,
+                    .mu = 1,
+                    .kpred = 0,
+                    .integral_dead_band = delta},
+                   s);
+      std::mt19937 rng(3);
+      std::normal_distribution<double> e(0, 0.4);
+      for (int n = 0; n < 3000; ++n) {
+        const double x = e(rng);
+        ASSERT_NEAR(fopid.update(x), pid.update(x), 1e-12) << n << " " << to_string(strategy);
+        // A downstream cut on every third sample: the same freeze.
+        const double cut = n % 3 == 0 ? 0.3 : 1.0;
+        pid.track(cut * pid.terms().output);
+        fopid.track(cut * fopid.terms().output);
+        ASSERT_NEAR(fopid.terms().integral, pid.terms().integral, 1e-12) << n;
+      }
     }
   }
 }
@@ -112,6 +122,8 @@ TEST(FopidP, OrdersAboveOneAndBelowOneAreAccepted) {
 TEST(FopidP, BadParametersAreRejected) {
   EXPECT_THROW(FopidP({.lambda = 0}, LoopSettings{}), std::invalid_argument);
   EXPECT_THROW(FopidP({.mu = -1}, LoopSettings{}), std::invalid_argument);
+  EXPECT_THAT(FopidGains{.integral_dead_band = -1}.validate(),
+              ::testing::HasSubstr("integral_dead_band must be finite and >= 0 (got -1)"));
   LoopSettings s;
   s.fractional.memory_length = 0;
   try {

@@ -27,6 +27,77 @@ TEST(Pid, TrapezoidalIntegralIsExactOnARamp) {
   }
 }
 
+TEST(Pid, DeadZoneIntegratesTheErrorBeyondTheBand) {
+  // e = a t crosses delta = a t_k at the sample t_k = 1 s: the integrand
+  // max(a t - delta, 0) is linear on each side, so the trapezoid is exact:
+  // I = K_i a (t - t_k)^2 / 2 after t_k, 0 before. P still sees all of e.
+  const double a = 0.7, delta = 0.7, ki = 2.0, kp = 0.5;
+  for (const double sign : {1.0, -1.0}) {
+    Pid pid({.kp = kp, .ki = ki, .kd = 0, .integral_dead_band = delta}, wide());
+    for (int n = 0; n <= 300; ++n) {
+      const double t = n * 0.01;
+      const double beyond = std::max(t - 1.0, 0.0);
+      ASSERT_NEAR(pid.update(sign * a * t), sign * (kp * a * t + ki * a * beyond * beyond / 2),
+                  1e-12)
+          << n;
+    }
+  }
+  EXPECT_EQ(dead_zone(0.3, 0.5), 0.0);
+  EXPECT_EQ(dead_zone(-0.5, 0.5), 0.0);
+  EXPECT_EQ(dead_zone(-0.75, 0.5), -0.25);
+  EXPECT_EQ(dead_zone(0.75, 0.0), 0.75);
+}
+
+/// A mass on a valve-driven actuator with stiction above Coulomb friction,
+/// under the PID (derivative on measurement) holding x = 0.1: a stick-slip
+/// hunt. Returns the largest speed and the position range over the last
+/// 10 s of 60 s, and the final error.
+struct Hunt {
+  double largest_speed;
+  double position_range;
+  double final_error;
+};
+Hunt hunt(double dead_band) {
+  const double h = 0.01, dt = h / 10, mass_kg = 1, force_per_command_N = 10;
+  const double stiction_N = 3, coulomb_N = 1, viscous_Ns_m = 2, target_m = 0.1;
+  LoopSettings s;
+  s.derivative_on_measurement = true;
+  Pid pid({.kp = 3, .ki = 6, .kd = 0.5, .integral_dead_band = dead_band}, s);
+  double x = 0, v = 0, fastest = 0, lowest = 1e9, highest = -1e9;
+  for (int n = 0; n < 6000; ++n) {
+    const double force = force_per_command_N * pid.update(target_m - x, x);
+    for (int k = 0; k < 10; ++k) {
+      if (v == 0 && std::abs(force) <= stiction_N) continue;  // stuck
+      const double direction = v != 0 ? std::copysign(1.0, v) : std::copysign(1.0, force);
+      double next = v + (force - coulomb_N * direction - viscous_Ns_m * v) / mass_kg * dt;
+      if (v != 0 && next * v < 0) next = 0;  // friction stops it: stuck again
+      x += 0.5 * (v + next) * dt;
+      v = next;
+    }
+    if (n >= 5000) {
+      fastest = std::max(fastest, std::abs(v));
+      lowest = std::min(lowest, x);
+      highest = std::max(highest, x);
+    }
+  }
+  return {fastest, highest - lowest, target_m - x};
+}
+
+TEST(Pid, DeadZoneStopsTheStickSlipHuntOfTheIntegral) {
+  // Without it the integral pushes the stuck axis past the breakaway force,
+  // it slips past the set point, sticks, and so on for ever.
+  const Hunt plain = hunt(0);
+  EXPECT_GT(plain.largest_speed, 0.05);
+  EXPECT_GT(plain.position_range, 0.05);
+  // With a band wider than a slip the axis comes to rest, and at rest the
+  // integral is constant only where the integrand is 0: |e| <= delta.
+  const double delta = 0.05;
+  const Hunt banded = hunt(delta);
+  EXPECT_EQ(banded.largest_speed, 0.0);
+  EXPECT_EQ(banded.position_range, 0.0);
+  EXPECT_LE(std::abs(banded.final_error), delta);
+}
+
 TEST(Pid, FilteredDerivativeOfARampIsSampleExact) {
   const double h = 0.01;
   LoopSettings s = wide(h);
@@ -173,6 +244,9 @@ TEST(Pid, BadSettingsAreRejectedWithReasons) {
     EXPECT_THAT(e.what(), ::testing::HasSubstr("output_min 2 must be < output_max 1"));
   }
   EXPECT_THROW(Pid({.kp = -1}, LoopSettings{}), std::invalid_argument);
+  EXPECT_THAT(PidGains{.integral_dead_band = -0.1}.validate(),
+              ::testing::HasSubstr("integral_dead_band must be finite and >= 0 (got -0.1)"));
+  EXPECT_FALSE(PidGains{.integral_dead_band = NAN}.validate().empty());
   EXPECT_THROW((void)parse_anti_windup("clamp"), std::invalid_argument);
   EXPECT_EQ(parse_anti_windup("conditional_integration"), AntiWindup::kConditionalIntegration);
 }

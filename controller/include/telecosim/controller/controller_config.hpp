@@ -60,6 +60,7 @@ struct ControllerConfig {
 ///     default: {kp: 1.0, ki: 3.0, kd: 0.0737}   # every axis
 ///     luff: {kp: 1.2}                            # one axis, after default
 ///     slew: {kp: 3, u_max: 0.5}                  # u_max: the command clamp
+///     basket: {integral_dead_band: 0.002}        # the integrator's dead zone [rad]
 ///   fopid_p:
 ///     default: {kp: 5.98, ki: 4.38, kd: 0.088, lambda: 1.03, mu: 1.47, kpred: 0.5}
 ///   flow_sharing:                      # both algorithms

@@ -23,6 +23,8 @@ struct FopidGains {
   double lambda = 1.03;  ///< integral order, any > 0
   double mu = 1.47;      ///< derivative order, any > 0
   double kpred = 0.5;    ///< K_pred of eq. 11
+  /// delta of the integral path's dead zone (dead_zone() in pid.hpp); 0 = off.
+  double integral_dead_band = 0;
   /// @return "" if valid, else the reason quoting the bad values.
   [[nodiscard]] std::string validate() const;
 };
@@ -43,6 +45,7 @@ struct FopidGains {
 ///   the fractional residual of order mu - m in [0, 1), then the roll-off
 ///   filter of eq. 7: D^1.47 = D^0.47 o D^1. With lambda = mu = 1 and
 ///   K_pred = 0 this is exactly the PID of eqs. 6-10.
+///   The integral path integrates dead_zone(e, delta), as the PID's.
 /// - Prediction, eqs. 13-14: K_pred (e^_n - e_n) = K_pred Delta (e_n - e_{n-1}) / h,
 ///   a raw derivative, rolled off by F_p.
 /// The first update pre-fills every memory with the first sample (no kick:

@@ -16,9 +16,23 @@ struct PidGains {
   double kp = 1.0;     ///< K_p [cmd/unit of error]
   double ki = 3.0;     ///< K_i [cmd/(unit s)]
   double kd = 0.0737;  ///< K_d [cmd s/unit]
+  /// delta [unit of error] of the integrator's dead zone (dead_zone()); 0 = off.
+  double integral_dead_band = 0;
   /// @return "" if valid, else the reason quoting the bad values.
   [[nodiscard]] std::string validate() const;
 };
+
+/// What the integrator integrates: the error shrunk by delta, 0 inside the
+/// band |e| <= delta, e -+ delta outside it. Against stiction: an axis that
+/// stops within delta of its set point is left there, its integral held,
+/// instead of being pushed past the breakaway force again and again (the
+/// stick-slip hunt of an integrator). Continuous in e, so the integral
+/// does not jump at the band's edge; P and D still see e.
+[[nodiscard]] inline double dead_zone(double error, double delta) {
+  if (error > delta) return error - delta;
+  if (error < -delta) return error + delta;
+  return 0.0;
+}
 
 /// What one update computed; the paper logs these controller internals.
 struct ControllerTerms {
@@ -33,15 +47,16 @@ struct ControllerTerms {
 };
 
 /// Parallel PID with first-order filtered derivative (eq. 5), discretised as
-///   I_n = I_{n-1} + K_i h/2 (e_n + e_{n-1})               (6, trapezoidal)
+///   I_n = I_{n-1} + K_i h/2 (z_n + z_{n-1}),  z = dead_zone(e, delta)   (6, trapezoidal)
 ///   v_n = alpha v_{n-1} + (1 - alpha)(e_n - e_{n-1}) / h,  alpha = tau_f/(tau_f + h)   (7)
 ///   u_n = K_p e_n + I_n + K_d v_n                           (8)
 ///   u_n^sat = sat(u_n; u_min, u_max)                        (9)
 ///   I_n <- I_n + K_aw h (u_n^sat - u_n)                     (10, back-calculation)
 /// The first update starts the integral at 0 and takes e_{-1} = e_0, so
 /// there is no derivative kick and I_n is the exact trapezoidal integral
-/// from the first sample. Options: conditional integration instead of
-/// back-calculation, derivative on measurement.
+/// from the first sample. delta = 0 (the default) is eq. 6 as written.
+/// Options: conditional integration instead of back-calculation, derivative
+/// on measurement.
 ///
 /// Real-time safe: update() neither allocates nor throws.
 class Pid {
