@@ -89,6 +89,10 @@ telecosim_add_test(sampling_test
   SOURCES commissioning/sampling_test.cpp
   LINK_LIBRARIES telecosim::commissioning)
 
+telecosim_add_test(optimiser_test
+  SOURCES commissioning/optimiser_test.cpp
+  LINK_LIBRARIES telecosim::commissioning)
+
 telecosim_add_test(ssp_test
   SOURCES master/ssp_test.cpp
   LINK_LIBRARIES telecosim::master

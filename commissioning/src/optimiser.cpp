@@ -82,6 +82,12 @@ nlopt::algorithm local_algorithm(const std::string& name) {
 
 }  // namespace
 
+int evaluation_budget(const OptimiserSettings& settings) {
+  const int global =
+      settings.global != "none" ? settings.population * (settings.generations + 1) : 1;
+  return global + (settings.local != "none" ? settings.local_evaluations : 0);
+}
+
 Minimum minimise(const Objective& objective, const std::vector<double>& start,
                  const OptimiserSettings& settings,
                  const std::function<void(const Evaluation&)>& progress) {

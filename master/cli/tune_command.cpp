@@ -161,8 +161,7 @@ int tune_command(const TuneArguments& args) {
 
   const std::size_t dimension = tuner.variables().size();
   const int per_generation = config.optimiser.population;
-  const int budget = config.optimiser.population * (config.optimiser.generations + 1) +
-                     (config.optimiser.local != "none" ? config.optimiser.local_evaluations : 0);
+  const int budget = cm::evaluation_budget(config.optimiser);
   std::set<std::string> free_axes;  // variables are "<algorithm>.<gain>.<axis>"
   for (const std::string& v : tuner.variables()) free_axes.insert(v.substr(v.rfind('.') + 1));
   if (cluster.root()) {

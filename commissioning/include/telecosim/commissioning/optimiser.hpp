@@ -39,4 +39,9 @@ using Objective = std::function<double(const std::vector<double>& x)>;
                                const OptimiserSettings& settings,
                                const std::function<void(const Evaluation&)>& progress = {});
 
+/// The most objective calls minimise() makes with `settings`: the global
+/// search's population x (generations + 1), or the start alone without one,
+/// plus the local polish's evaluations.
+[[nodiscard]] int evaluation_budget(const OptimiserSettings& settings);
+
 }  // namespace telecosim::commissioning
