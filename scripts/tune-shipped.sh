@@ -5,9 +5,9 @@
 #   1. the PID, every axis (examples/tuning/shipped.yaml);
 #   2. on top, its slew and basket with a long hold (examples/tuning/long_hold.yaml);
 #   3. on top, with the controller's flow sharing (examples/gains/flow_sharing.yaml,
-#      appended to the gains file), its slew, luff and extension
+#      appended to the gains file), its slew, luff, extension and basket
 #      (examples/tuning/flow_sharing.yaml);
-#   4. on top, its basket with K_i free down to 0.001 (examples/tuning/basket_low_ki.yaml);
+#   4. the basket's integrator dead zone, 3 mrad, against its stiction hunting;
 #   5. the FOPID-P, starting as that PID (examples/tuning/fopid_from_pid.yaml);
 # then compares Table 1 and the tuned gains of both on the held-out trials.
 # Run it again whenever the twin changes. Reports and the convergence
@@ -31,8 +31,11 @@ tune examples/tuning/long_hold.yaml results/tune/long_hold --set ctrl.gains_file
 sed -n '/^flow_sharing:/,$p' examples/gains/flow_sharing.yaml >> $gains
 tune examples/tuning/flow_sharing.yaml results/tune/flow_sharing --set ctrl.gains_file=$gains \
   --algorithm pid
-tune examples/tuning/basket_low_ki.yaml results/tune/basket --set ctrl.gains_file=$gains \
-  --algorithm pid
+# A tenth of the 0.05 rad placement budget is 5 mrad (docs/twin.md).
+sed -i -e '/^pid:/,/^[a-z]/ s/^\(  basket: {.*\)}$/\1, integral_dead_band: 0.003}/' \
+  -e 's/^pid:$/# then the basket given an integrator dead zone of 3 mrad by scripts\/tune-shipped.sh\n&/' \
+  $gains
+grep -q 'basket: {.*integral_dead_band: 0.003}' $gains
 pid=$((SECONDS - start))
 tune examples/tuning/fopid_from_pid.yaml results/tune/fopid_p --set ctrl.gains_file=$gains \
   --algorithm fopid_p
