@@ -34,6 +34,14 @@ fs::path scratch() {
   return d;
 }
 
+/// This process's scratch directory goes when its tests are done.
+class RemoveScratch : public ::testing::Environment {
+ public:
+  void TearDown() override { fs::remove_all(scratch()); }
+};
+[[maybe_unused]] ::testing::Environment* const kRemoveScratch =
+    ::testing::AddGlobalTestEnvironment(new RemoveScratch);
+
 /// Run an excitation scenario on the twin (optionally with another parameter
 /// file) and return its log file.
 fs::path make_log(const std::string& scenario, const fs::path& out,
